@@ -64,7 +64,7 @@ fn path_driver_follows_the_offset_path() {
         path,
         Arc::new(move |t| radius * w * t),
         Arc::new(move |_| d),
-        Arc::new(|_| 0.3),
+        Some(Arc::new(|_| 0.3)),
     );
     // Hold the orientation: three rotation coordinates at 0.
     for i in 4..7 {
@@ -85,4 +85,45 @@ fn path_driver_follows_the_offset_path() {
     }
     println!("path driver, R = {radius} m, d = {d} m, 2 s: max |x − X_exact| {err:.1e} m");
     assert!(err < 1e-8, "{err:e}");
+}
+
+/// A body on a revolute joint about z to the ground, its angle driven by
+/// `drive_dot` (x_ground · y_body = −sin θ(t)): it turns by θ(t), and the driver's
+/// multiplier is the torque J_zz θ̈ divided by ∂C/∂θ = −cos θ.
+#[test]
+fn dot_driver_turns_a_body_by_the_prescribed_angle() {
+    use dynamics::multibody::GROUND;
+    let (jz, amp, w) = (0.7, 0.5, 2.0);
+    let mut mb = Multibody::new(Vector3::new(0.0, 0.0, -9.81));
+    let b = mb.add_body(
+        Body::new("knuckle", 3.0, Vector3::new(0.2, 0.3, jz)),
+        Vector3::zeros(),
+        Vector4::new(1.0, 0.0, 0.0, 0.0),
+    );
+    mb.revolute(GROUND, b, Vector3::zeros(), Vector3::z());
+    let theta = move |t: f64| amp * (w * t).sin();
+    let row =
+        mb.drive_dot(GROUND, Vector3::x(), b, Vector3::y(), Arc::new(move |t| -theta(t).sin()));
+    let q0 = mb.reference_q();
+    let h = 1e-3;
+    let s0 = State::new(0.0, &q0, &[0.0; 7], mb.n_c());
+    // θ̇(0) = amp w: start with that spin so the driver is consistent at t = 0.
+    let mut s0 = s0;
+    s0.v = mb.velocities(&q0, &[(Vector3::zeros(), Vector3::new(0.0, 0.0, amp * w))]);
+    let (mut int, mut s) = start(&mut mb, params(h, 0.9), s0);
+    let (mut angle_err, mut torque_err) = (0.0_f64, 0.0_f64);
+    for i in 1..=2000 {
+        int.integrate_to(&mut mb, &mut s, i as f64 * h).unwrap();
+        let m = mb.motion(b, &s.q, &s.v, &s.vdot);
+        let y = m.rotation() * Vector3::y();
+        let angle = (-y.x).atan2(y.y);
+        angle_err = angle_err.max((angle - theta(s.t)).abs());
+        // r = J θ̈ + C_θ λ = 0 with C_θ = −cos θ: λ = J θ̈ / cos θ.
+        let tdd = -amp * w * w * (w * s.t).sin();
+        let lam = jz * tdd / theta(s.t).cos();
+        torque_err = torque_err.max((s.lambda[row] - lam).abs() / (jz * amp * w * w));
+    }
+    println!("dot driver 2 s, h = 1 ms: max |θ − θ(t)| {angle_err:.1e} rad, torque error {torque_err:.1e} of its peak");
+    assert!(angle_err < 1e-11, "{angle_err:e}");
+    assert!(torque_err < 7e-3, "{torque_err:e}");
 }

@@ -17,8 +17,9 @@ pub type PathFn =
 pub enum Equation {
     /// (x_a − x_b)_k = 0: one component k of the gap between two points [m].
     Gap { a: Anchor, b: Anchor, k: usize },
-    /// u · w = 0 for two directions (perpendicularity) [1].
-    Dot { u: Anchor, w: Anchor },
+    /// u · w − f(t) = 0 for two directions [1]: perpendicularity (no f, 0), or a
+    /// driven relative angle (f = cos of it, or sin of its complement).
+    Dot { u: Anchor, w: Anchor, f: Option<TimeFn> },
     /// (x_a)_k − f(t) = 0: a point's world coordinate k driven [m].
     Target { a: Anchor, k: usize, f: TimeFn },
     /// q_i − f(t) = 0 for local coordinate `index` (0..7) of the body in slot 0.
@@ -37,7 +38,11 @@ impl Element {
     pub fn eval1(&self, t: f64, qs: &[&[f64]; 2]) -> Grad {
         match &self.eq {
             Equation::Gap { a, b, k } => a.eval1(qs).sub(&b.eval1(qs)).component(*k),
-            Equation::Dot { u, w } => u.eval1(qs).dot(&w.eval1(qs)),
+            Equation::Dot { u, w, f } => {
+                let mut s = u.eval1(qs).dot(&w.eval1(qs));
+                s.val -= f.as_ref().map_or(0.0, |f| f(t));
+                s
+            }
             Equation::Target { a, k, f } => {
                 let mut s = a.eval1(qs).component(*k);
                 s.val -= f(t);
@@ -55,7 +60,11 @@ impl Element {
     pub fn eval(&self, t: f64, qs: &[&[f64]; 2]) -> Scalar {
         match &self.eq {
             Equation::Gap { a, b, k } => a.eval(qs).sub(&b.eval(qs)).component(*k),
-            Equation::Dot { u, w } => u.eval(qs).dot(&w.eval(qs)),
+            Equation::Dot { u, w, f } => {
+                let mut s = u.eval(qs).dot(&w.eval(qs));
+                s.val -= f.as_ref().map_or(0.0, |f| f(t));
+                s
+            }
             Equation::Target { a, k, .. } => {
                 let mut s = a.eval(qs).component(*k);
                 s.val = self.eval1(t, qs).val;

@@ -52,11 +52,37 @@ impl Multibody {
         b: BodyId,
         w: Vector3<f64>,
     ) -> usize {
+        self.dot(a, u, b, w, None)
+    }
+
+    /// Driver of a relative orientation: the unit u fixed in `a` and the unit w fixed
+    /// in `b` have u · w = f(t) (1 row). With u ⟂ w in the reference pose and b
+    /// turning by θ(t) about u × w relative to a, f = −sin θ drives that angle (e.g.
+    /// a steering knuckle: u = the axle's forward x, w = the knuckle's lateral y).
+    pub fn drive_dot(
+        &mut self,
+        a: BodyId,
+        u: Vector3<f64>,
+        b: BodyId,
+        w: Vector3<f64>,
+        f: TimeFn,
+    ) -> usize {
+        self.dot(a, u, b, w, Some(f))
+    }
+
+    fn dot(
+        &mut self,
+        a: BodyId,
+        u: Vector3<f64>,
+        b: BodyId,
+        w: Vector3<f64>,
+        f: Option<TimeFn>,
+    ) -> usize {
         let row = self.next_row();
         let s = Self::slots(a, b);
         let (u, w) =
             (self.anchor(a, &s, u.normalize(), false), self.anchor(b, &s, w.normalize(), false));
-        self.push(s, Equation::Dot { u, w });
+        self.push(s, Equation::Dot { u, w, f });
         row
     }
 
@@ -93,7 +119,8 @@ impl Multibody {
     /// X(t) = c(s(t)) + n(s(t)) d(t) + e_z h(t), with the path centre line c and unit
     /// tangent τ by arc length ([`PathFn`]), n = e_z × τ its left normal, arc length
     /// s(t) [m], lateral offset d(t) [m, left positive] and height h(t) [m]
-    /// (3 rows, world x, y, z). Returns the first row.
+    /// (3 rows, world x, y, z). With `h` None the height stays free (2 rows, x and y):
+    /// a vehicle's driven axle keeps its suspension travel. Returns the first row.
     pub fn drive_path(
         &mut self,
         body: BodyId,
@@ -101,14 +128,15 @@ impl Multibody {
         path: PathFn,
         s: TimeFn,
         d: TimeFn,
-        h: TimeFn,
+        h: Option<TimeFn>,
     ) -> usize {
+        let rows = if h.is_some() { 3 } else { 2 };
         let target = Arc::new(move |t: f64| {
             let (c, tau) = path(s(t));
-            c + Vector3::z().cross(&tau) * d(t) + Vector3::z() * h(t)
+            c + Vector3::z().cross(&tau) * d(t) + Vector3::z() * h.as_ref().map_or(0.0, |h| h(t))
         });
         let row = self.next_row();
-        for k in 0..3 {
+        for k in 0..rows {
             let f = target.clone();
             self.drive_point(body, x, k, Arc::new(move |t: f64| f(t)[k]));
         }
