@@ -18,10 +18,10 @@ fn coasting_truck_decelerates_at_the_rolling_resistance() {
     // coast with the thesis truck.
     let mut settling = TruckParams::default();
     settling.tire.radial_damping *= 10.0;
-    let mut settle = Truck::new(settling);
+    let mut settle = Truck::new(settling, None);
     let q = settle.mb.reference_q();
     let q = settle.settle(&q, 3.0, 5e-3).unwrap().state.q;
-    let mut truck = Truck::new(TruckParams::default());
+    let mut truck = Truck::new(TruckParams::default(), None);
     let speed = 55.0 * 0.44704;
     let v = truck.rolling_velocities(&q, speed);
 

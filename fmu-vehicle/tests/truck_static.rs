@@ -40,7 +40,7 @@ fn settling_params() -> TruckParams {
 
 /// The truck with payload, settled from the lifted pose.
 fn settled_truck() -> (Truck, vehicle::truck::Settled) {
-    let mut truck = Truck::new(settling_params());
+    let mut truck = Truck::new(settling_params(), None);
     let mut q = truck.mb.reference_q();
     // Lift everything 5 mm (the joints stay satisfied) and the sprung mass 5 mm more.
     for b in 0..truck.mb.n_bodies() {

@@ -4,6 +4,7 @@
 //!
 //! Frame: x forward, y left, z up, origin on the ground below the front axle centre.
 
+use super::steering::SteeringGeometry;
 use crate::tire::TireParams;
 use nalgebra::{Matrix3, Vector3};
 
@@ -96,11 +97,15 @@ pub struct TruckParams {
     pub payload: bool,
     /// Front axle beam (Table 2.1), centre at the front wheel-centre height.
     pub front_axle: Point,
-    /// Steering knuckle with tie-rod arm (Table 2.1), one per side, lumped into the
-    /// front axle body. *Chosen* y = ±0.82 m (kingpin ≈ 0.15 m inboard of the wheel).
+    /// Steering knuckle with its tie-rod arm (Table 2.1; one body, as in the thesis),
+    /// one per side, on a vertical kingpin at the wheel centre (the thesis's kingpins
+    /// are t = 1.939 m apart, the track); its centre of mass on the kingpin. `pos` is
+    /// ignored.
     pub knuckle: Point,
-    /// Tie rod (Table 2.1), lumped into the front axle. *Chosen* 0.15 m behind it.
+    /// Tie rod (Table 2.1), h behind the axle (from `steering`). `pos` is ignored.
     pub tie_rod: Point,
+    /// The four-bar Ackermann linkage (Sec. 2.6.2).
+    pub steering: SteeringGeometry,
     /// Rear (drive) axle (Table 2.1), one per drive axle; `pos` is ignored.
     pub rear_axle: Point,
     /// Wheel (Table 2.1); spin inertia I_yy. `pos` is ignored.
@@ -129,8 +134,9 @@ impl Default for TruckParams {
             fluid: Point::new(5464.0, [1204.0, 11877.0, 12555.0], [-4.0, 0.0, 2.0]),
             payload: true,
             front_axle: Point::new(313.0, [797.0, 85.1, 797.0], [0.0, 0.0, 0.0]),
-            knuckle: Point::new(86.8, [3.63, 3.43, 5.41], [0.0, 0.82, 0.0]),
-            tie_rod: Point::new(25.0, [5.75, 0.0077, 5.75], [-0.15, 0.0, 0.0]),
+            knuckle: Point::new(86.8, [3.63, 3.43, 5.41], [0.0, 0.0, 0.0]),
+            tie_rod: Point::new(25.0, [5.75, 0.0077, 5.75], [0.0, 0.0, 0.0]),
+            steering: SteeringGeometry::default(),
             rear_axle: Point::new(410.0, [202.0, 10.6, 202.0], [0.0, 0.0, 0.0]),
             wheel: Point::new(56.7, [4.25, 7.77, 4.25], [0.0, 0.0, 0.0]),
             // Table 2.2: k = 1.25e9, 5e8, 7.5e6 N/m; c = 1e4, 1e4, 5e5 N·s/m (x, y, z).
@@ -155,17 +161,6 @@ impl TruckParams {
             parts.push(self.fluid);
         }
         parts
-    }
-
-    /// Front axle body: beam, two knuckles (±y) and the tie rod, at height z \[m\].
-    pub fn front_axle_parts(&self, z: f64) -> Vec<Point> {
-        let at = |p: Point, y: f64, x: f64| Point { pos: Vector3::new(x, y, z), ..p };
-        vec![
-            at(self.front_axle, 0.0, 0.0),
-            at(self.knuckle, self.knuckle.pos.y, self.knuckle.pos.x),
-            at(self.knuckle, -self.knuckle.pos.y, self.knuckle.pos.x),
-            at(self.tie_rod, 0.0, self.tie_rod.pos.x),
-        ]
     }
 
     /// Unsprung mass \[kg\] of each axle (axle body and its wheels: 2 front, 4 rear).

@@ -1,0 +1,256 @@
+//! The maneuvers of thesis Sec. 2.7-2.9 (Table 2.3): a road centre line and a speed
+//! profile, which the truck's driving constraints follow (the front axle centre on
+//! the road at the travelled distance s(t), the left knuckle at the Ackermann angle of
+//! the road's curvature there).
+//!
+//! - Straight road, constant speed (coast-free cruise; also the settling run).
+//! - Braking 55 → 20 mph on a straight road (Sec. 2.9.1, Fig. 2.13).
+//! - Lane change of 3.7 m in 4 s at 55 mph (Sec. 2.9.2, Fig. 2.18).
+//! - A 150 ft curve at 25 mph, flat road, entered through a clothoid (Sec. 2.9.3).
+//!
+//! Road parameter s: arc length, except on the lane change, where it is the station
+//! X along the original lane (the road y(X)); the driven speed there is V √(1 + y'²),
+//! at most 0.28 % above V for the thesis lane change.
+
+use std::f64::consts::PI;
+
+use nalgebra::Vector3;
+
+/// Miles per hour in m/s (exact: 1609.344 m / 3600 s).
+pub const MPH: f64 = 0.44704;
+
+/// Terms of the clothoid's power series: the k-th term of ∫ cos(c u²) du is
+/// (c u²)^(2k)/(2k)!, below 1e-17 for c u² ≤ 1 rad at k = 10.
+const CLOTHOID_TERMS: usize = 10;
+
+/// A road centre line on the flat ground, starting at the origin heading +x.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Road {
+    /// The x axis.
+    Straight,
+    /// The x axis, then y(X) = D (ξ − sin(2πξ)/(2π)), ξ = (X − X₀)/ℓ on [X₀, X₀ + ℓ],
+    /// then y = D: zero slope and zero curvature at both ends, so the steering starts
+    /// and ends without a jump. `offset` D \[m\] (positive to the left), `start` X₀ and
+    /// `length` ℓ \[m\].
+    LaneChange { start: f64, length: f64, offset: f64 },
+    /// The x axis up to `start` \[m\], a clothoid of `spiral` \[m\] whose curvature grows
+    /// linearly to 1/R, then the circle of `radius` R \[m\]; `left` turns left.
+    Curve { start: f64, spiral: f64, radius: f64, left: bool },
+}
+
+/// ∫₀ᵘ (cos, sin)(c w²) dw by the power series (the Fresnel integrals), c u² ≤ 1.
+fn clothoid(c: f64, u: f64) -> (f64, f64) {
+    let (mut x, mut y) = (0.0, 0.0);
+    let a = c * u * u;
+    // Term k of cos: (−1)^k a^(2k) / (2k)! · u/(4k+1); of sin: a^(2k+1)/(2k+1)! · u/(4k+3).
+    let mut term = u; // a^n u / n! for n = 0
+    for n in 0..2 * CLOTHOID_TERMS {
+        let sign = if (n / 2) % 2 == 0 { 1.0 } else { -1.0 };
+        let value = sign * term / (2 * n + 1) as f64;
+        if n % 2 == 0 {
+            x += value;
+        } else {
+            y += value;
+        }
+        term *= a / (n + 1) as f64;
+    }
+    (x, y)
+}
+
+impl Road {
+    /// Centre-line point c(s) \[m\], unit tangent τ(s) and signed curvature κ(s) \[1/m\]
+    /// (left positive) at the road parameter s.
+    pub fn at(&self, s: f64) -> (Vector3<f64>, Vector3<f64>, f64) {
+        match *self {
+            Road::Straight => (Vector3::new(s, 0.0, 0.0), Vector3::x(), 0.0),
+            Road::LaneChange { start, length, offset } => {
+                let xi = ((s - start) / length).clamp(0.0, 1.0);
+                let y = offset * (xi - (2.0 * PI * xi).sin() / (2.0 * PI));
+                let dy = offset / length * (1.0 - (2.0 * PI * xi).cos());
+                let ddy = offset / (length * length) * 2.0 * PI * (2.0 * PI * xi).sin();
+                let n = (1.0 + dy * dy).sqrt();
+                (Vector3::new(s, y, 0.0), Vector3::new(1.0, dy, 0.0) / n, ddy / n.powi(3))
+            }
+            Road::Curve { start, spiral, radius, left } => {
+                let side = if left { 1.0 } else { -1.0 };
+                let u = s - start;
+                if u <= 0.0 {
+                    return (Vector3::new(s, 0.0, 0.0), Vector3::x(), 0.0);
+                }
+                // Heading ψ(u) = u²/(2 R ℓ) on the spiral, then the circle.
+                let c = 0.5 / (radius * spiral);
+                let (px, py) = clothoid(c, u.min(spiral));
+                let mut p = Vector3::new(start + px, side * py, 0.0);
+                if u <= spiral {
+                    let psi = c * u * u;
+                    let tangent = Vector3::new(psi.cos(), side * psi.sin(), 0.0);
+                    return (p, tangent, side * u / (radius * spiral));
+                }
+                let psi0 = 0.5 * spiral / radius;
+                let psi = psi0 + (u - spiral) / radius;
+                // Circle from the spiral's end: chord of the turned angle.
+                p.x += radius * (psi.sin() - psi0.sin());
+                p.y += side * radius * (psi0.cos() - psi.cos());
+                (p, Vector3::new(psi.cos(), side * psi.sin(), 0.0), side / radius)
+            }
+        }
+    }
+}
+
+/// The speed along the road: travelled road parameter s(t) \[m\] and speed ṡ(t).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Speed {
+    /// ṡ = V \[m/s\].
+    Constant(f64),
+    /// V₀ until `start` \[s\], then ṡ = V₁ + (V₀ − V₁)(1 + cos(π τ/T))/2 over
+    /// τ = t − start ∈ [0, T] (`duration` T \[s\]), then V₁: the deceleration
+    /// (V₀ − V₁)(π/2T) sin(π τ/T) starts and ends at zero, as a driver's pedal does.
+    Braking { from: f64, to: f64, start: f64, duration: f64 },
+}
+
+impl Speed {
+    /// Initial speed \[m/s\].
+    pub fn initial(&self) -> f64 {
+        match *self {
+            Speed::Constant(v) => v,
+            Speed::Braking { from, .. } => from,
+        }
+    }
+
+    /// (s(t), ṡ(t)) with s(0) = 0.
+    pub fn at(&self, t: f64) -> (f64, f64) {
+        match *self {
+            Speed::Constant(v) => (v * t, v),
+            Speed::Braking { from, to, start, duration } => {
+                if t <= start {
+                    return (from * t, from);
+                }
+                let tau = (t - start).min(duration);
+                let w = PI / duration;
+                let half = 0.5 * (from - to);
+                let s = from * start + to * tau + half * (tau + (w * tau).sin() / w);
+                let v = to + half * (1.0 + (w * tau).cos());
+                let after = (t - start - duration).max(0.0);
+                (s + to * after, if after > 0.0 { to } else { v })
+            }
+        }
+    }
+}
+
+/// A maneuver: the road and the speed along it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Maneuver {
+    pub road: Road,
+    pub speed: Speed,
+}
+
+impl Maneuver {
+    /// Straight at constant `speed` \[m/s\].
+    pub fn straight(speed: f64) -> Maneuver {
+        Maneuver { road: Road::Straight, speed: Speed::Constant(speed) }
+    }
+
+    /// Thesis Sec. 2.9.1: 55 → 20 mph on a straight road. *Chosen*: braking from
+    /// t = 1 s over 5 s, a peak deceleration of 15.65 m/s · π/10 s = 4.9 m/s² (0.5 g,
+    /// firm service braking of a loaded truck; the thesis gives only Fig. 2.13).
+    pub fn braking() -> Maneuver {
+        Maneuver {
+            road: Road::Straight,
+            speed: Speed::Braking { from: 55.0 * MPH, to: 20.0 * MPH, start: 1.0, duration: 5.0 },
+        }
+    }
+
+    /// Thesis Sec. 2.9.2: 3.7 m to the left in 4 s at 55 mph, starting 1 s in
+    /// (X₀ = V · 1 s, ℓ = V · 4 s = 98.3 m).
+    pub fn lane_change() -> Maneuver {
+        let v = 55.0 * MPH;
+        Maneuver {
+            road: Road::LaneChange { start: v, length: 4.0 * v, offset: 3.7 },
+            speed: Speed::Constant(v),
+        }
+    }
+
+    /// Thesis Sec. 2.9.3: a 150 ft (45.72 m) left curve at 25 mph on a flat road.
+    /// *Chosen*: entered after 1 s through a 20 m clothoid (the thesis's Fig. 2.24
+    /// shows a transition but not its length; 20 m is a short ramp spiral, 1.8 s at
+    /// 25 mph, giving a lateral jerk of V³/(R ℓ) = 1.5 m/s³).
+    pub fn curve() -> Maneuver {
+        let v = 25.0 * MPH;
+        Maneuver {
+            road: Road::Curve { start: v, spiral: 20.0, radius: 150.0 * 0.3048, left: true },
+            speed: Speed::Constant(v),
+        }
+    }
+
+    /// Road point, tangent and curvature at time t \[s\].
+    pub fn at(&self, t: f64) -> (Vector3<f64>, Vector3<f64>, f64) {
+        self.road.at(self.speed.at(t).0)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Central differences of the centre line against its tangent and curvature.
+    fn check_road(road: Road, samples: &[f64]) {
+        let h = 1e-4;
+        for &s in samples {
+            let (c, tau, k) = road.at(s);
+            let (cp, taup, _) = road.at(s + h);
+            let (cm, taum, _) = road.at(s - h);
+            let dc = (cp - cm) / (2.0 * h);
+            let dtau = (taup - taum) / (2.0 * h);
+            assert!((dc.normalize() - tau).norm() < 1e-8, "tangent at s = {s}");
+            // dτ/dℓ = κ n with n = e_z × τ, ℓ the arc length: dℓ/ds = |dc/ds|.
+            let kappa = dtau.dot(&Vector3::z().cross(&tau)) / dc.norm();
+            assert!((kappa - k).abs() < 1e-7, "curvature at s = {s}: {kappa} vs {k}");
+            assert!(c.z == 0.0);
+        }
+    }
+
+    #[test]
+    fn lane_change_geometry() {
+        let road = Road::LaneChange { start: 10.0, length: 98.3, offset: 3.7 };
+        check_road(road, &[5.0, 15.0, 40.0, 59.15, 80.0, 105.0, 120.0]);
+        assert_eq!(road.at(0.0).0.y, 0.0);
+        assert!((road.at(10.0 + 98.3).0.y - 3.7).abs() < 1e-12);
+        assert!((road.at(200.0).0.y - 3.7).abs() < 1e-12);
+        assert!(road.at(10.0).2.abs() < 1e-15 && road.at(108.3).2.abs() < 1e-15);
+    }
+
+    #[test]
+    fn curve_geometry_is_continuous_and_ends_on_the_circle() {
+        let (start, spiral, radius) = (10.0, 20.0, 45.72);
+        let road = Road::Curve { start, spiral, radius, left: true };
+        check_road(road, &[5.0, 12.0, 20.0, 29.9, 30.1, 60.0, 150.0]);
+        // Far along the circle, every point is R from one centre.
+        let centre = {
+            let (c, tau, _) = road.at(start + spiral + 1.0);
+            c + Vector3::z().cross(&tau) * radius
+        };
+        for s in [40.0, 80.0, 200.0] {
+            assert!(((road.at(s).0 - centre).norm() - radius).abs() < 1e-10);
+        }
+        // The right-hand curve is the mirror image.
+        let right = Road::Curve { start, spiral, radius, left: false };
+        let (a, b) = (road.at(70.0), right.at(70.0));
+        assert!((a.0.x - b.0.x).abs() < 1e-15 && (a.0.y + b.0.y).abs() < 1e-15);
+        assert!((a.2 + b.2).abs() < 1e-15);
+    }
+
+    #[test]
+    fn braking_profile_integrates_its_speed() {
+        let speed = Speed::Braking { from: 24.5872, to: 8.9408, start: 1.0, duration: 5.0 };
+        let h = 1e-5;
+        for t in [0.5, 1.0, 2.0, 3.5, 5.9, 6.0, 8.0] {
+            let (sp, _) = speed.at(t + h);
+            let (sm, _) = speed.at(t - h);
+            assert!(((sp - sm) / (2.0 * h) - speed.at(t).1).abs() < 1e-7, "at t = {t}");
+        }
+        assert_eq!(speed.at(10.0).1, 8.9408);
+        // Distance: V₀ t₀ + (V₀ + V₁)/2 T + V₁ (t − t₀ − T).
+        let expected = 24.5872 + 0.5 * (24.5872 + 8.9408) * 5.0 + 8.9408 * 4.0;
+        assert!((speed.at(10.0).0 - expected).abs() < 1e-12);
+    }
+}
