@@ -2,6 +2,8 @@
 //!
 //! - [`spring_tank`]: the spring tank, the added-mass test vehicle of the coupling
 //!   issue (a light tank on springs to ground, forced laterally).
+//! - [`truck`]: the thesis's tanker truck, its steering, tires and maneuvers.
+//! - [`tire`]: Pacejka's brush tire.
 //! - [`solver`]: the shared generalized-alpha integrator as a model keeps it.
 //! - [`variables`]: the variable table of vehicle.fmu (ports of DESIGN.md).
 //! - [`model`]: the model behind the FMI layer; with the `export` feature the crate's

@@ -1,266 +1,66 @@
-//! vehicle.fmu's model behind the FMI layer: reads its parameters and inputs from the
-//! value arrays (by value references resolved once from the table), integrates the
-//! vehicle with the shared generalized-alpha integrator and writes the tank's motion.
+//! vehicle.fmu's model behind the FMI layer: the `vehicle` parameter selects the
+//! spring tank ([`spring_tank`]) or the thesis truck ([`truck`]); each reads its
+//! parameters and inputs from the value arrays (by value references resolved once
+//! from the table, [`ports`]), integrates with the shared generalized-alpha
+//! integrator and writes the tank's motion.
 
+mod ports;
+mod spring_tank;
 #[cfg(test)]
 mod tests;
-
-use std::sync::OnceLock;
+mod truck;
+#[cfg(test)]
+mod truck_tests;
 
 use fmi2::slave::{
     Derivative, InputDerivatives, Model, ModelError, ModelInfo, StateError, StateReader,
     StateWriter, Step, Values,
 };
 
-use dynamics::State;
+use crate::variables::{self, VEHICLE_SPRING_TANK, VEHICLE_TRUCK};
+use ports::{invalid, ports};
+use spring_tank::SpringTankRun;
+use truck::TruckRun;
 
-use crate::solver::Solver;
-use crate::spring_tank::{SpringTank, SpringTankParams};
-use crate::variables::{self, VEHICLE_SPRING_TANK};
-
-/// Value references of the variables the model reads and writes.
-struct Ports {
-    vehicle: u32,
-    mass: u32,
-    stiffness: [u32; 2],
-    damping: [u32; 2],
-    amplitude: u32,
-    frequency: u32,
-    x0: u32,
-    y0: u32,
-    z0: u32,
-    vx0: u32,
-    vy0: u32,
-    step: u32,
-    rho_inf: u32,
-    force: [u32; 3],
-    r: [u32; 3],
-    q: [u32; 4],
-    v: [u32; 3],
-    w: [u32; 3],
-    a: [u32; 3],
-    dw: [u32; 3],
-    spring: [u32; 2],
-    energy: u32,
-}
-
-fn vector<const N: usize>(prefix: &str) -> [u32; N] {
-    let t = &variables::info().variables;
-    std::array::from_fn(|i| t.real_vr(&format!("{prefix}[{}]", i + 1)))
-}
-
-fn ports() -> &'static Ports {
-    static PORTS: OnceLock<Ports> = OnceLock::new();
-    PORTS.get_or_init(|| {
-        let t = &variables::info().variables;
-        Ports {
-            vehicle: t.integer_vr("vehicle"),
-            mass: t.real_vr("tank.mass"),
-            stiffness: vector("spring.stiffness"),
-            damping: vector("spring.damping"),
-            amplitude: t.real_vr("forcing.amplitude"),
-            frequency: t.real_vr("forcing.frequency"),
-            x0: t.real_vr("tank.x0"),
-            y0: t.real_vr("tank.y0"),
-            z0: t.real_vr("tank.z0"),
-            vx0: t.real_vr("tank.vx0"),
-            vy0: t.real_vr("tank.vy0"),
-            step: t.real_vr("solver.step"),
-            rho_inf: t.real_vr("solver.rho_inf"),
-            force: vector("wrench.f"),
-            r: vector("tank.r"),
-            q: vector("tank.q"),
-            v: vector("tank.v"),
-            w: vector("tank.w"),
-            a: vector("tank.a"),
-            dw: vector("tank.dw"),
-            spring: vector("spring.force"),
-            energy: t.real_vr("vehicle.energy"),
-        }
-    })
-}
-
-/// A configured vehicle in motion: the model, the integrator and its state.
+/// A configured vehicle in motion.
 #[derive(Clone, Debug)]
-struct Run {
-    tank: SpringTank,
-    solver: Solver,
-    /// q = (x, y), v, v̇ and the integrator's own state, at the FMU's time.
-    state: State,
-    /// Whether a step was taken: the first fmi2DoStep fixes the time origin t₀ of
-    /// the forcing (the model is not told the start time before).
-    started: bool,
-}
-
-fn invalid(e: impl std::fmt::Display) -> ModelError {
-    ModelError::Invalid(e.to_string())
+enum Run {
+    SpringTank(SpringTankRun),
+    Truck(Box<TruckRun>),
 }
 
 impl Run {
-    /// From the parameters: the vehicle at its initial position and velocity, at
-    /// rest in acceleration until [`Run::initialize`].
     fn from(values: &Values) -> Result<Run, ModelError> {
-        let p = ports();
-        let r = |vr: u32| values.real[vr as usize];
-        match values.integer[p.vehicle as usize] {
-            VEHICLE_SPRING_TANK => {}
-            other => return Err(invalid(format!("vehicle = {other} is not a Vehicle"))),
+        match values.integer[ports().vehicle as usize] {
+            VEHICLE_SPRING_TANK => Ok(Run::SpringTank(SpringTankRun::from(values)?)),
+            VEHICLE_TRUCK => Ok(Run::Truck(Box::new(TruckRun::from(values)?))),
+            other => Err(invalid(format!("vehicle = {other} is not a Vehicle"))),
         }
-        let tank = SpringTank::new(SpringTankParams {
-            mass: r(p.mass),
-            stiffness: p.stiffness.map(r),
-            damping: p.damping.map(r),
-            amplitude: r(p.amplitude),
-            frequency: r(p.frequency),
-            z0: r(p.z0),
-        })
-        .map_err(invalid)?;
-        let step = r(p.step);
-        if !(step > 0.0 && step.is_finite()) {
-            return Err(invalid(format!("solver.step = {step} s: the step must be positive")));
-        }
-        let solver = Solver::new(step, r(p.rho_inf))
-            .map_err(|e| invalid(format!("solver.step, solver.rho_inf: {e}")))?;
-        for (vr, name) in
-            [(p.x0, "tank.x0"), (p.y0, "tank.y0"), (p.vx0, "tank.vx0"), (p.vy0, "tank.vy0")]
-        {
-            if !r(vr).is_finite() {
-                return Err(invalid(format!("{name} = {} must be finite", r(vr))));
-            }
-        }
-        let state = State::new(0.0, &[r(p.x0), r(p.y0)], &[r(p.vx0), r(p.vy0)], 0);
-        Ok(Run { tank, solver, state, started: false })
     }
 
-    /// The horizontal liquid force held at its current input value.
-    fn held_force(values: &Values) -> [f64; 2] {
-        let f = ports().force;
-        [values.real[f[0] as usize], values.real[f[1] as usize]]
-    }
-
-    /// Makes the accelerations consistent with the current inputs (start of the run).
     fn initialize(&mut self, values: &Values) -> Result<(), ModelError> {
-        let force = Self::held_force(values);
-        let mut sys = self.tank.loaded(|_| force);
-        self.solver.initialize(&mut sys, &mut self.state).map_err(invalid)?;
-        Ok(())
+        match self {
+            Run::SpringTank(r) => r.initialize(values),
+            Run::Truck(r) => r.initialize(values),
+        }
     }
 
-    /// Integrates from the current state to `step.t + step.h`, the liquid force
-    /// following the inputs' polynomial of the step (fmi2SetRealInputDerivatives).
     fn step(&mut self, values: &Values, step: &Step) -> Result<(), ModelError> {
-        if !self.started {
-            // The accelerations were made consistent at t = t₀ = 0 with F(0) = 0, so
-            // shifting both to the first step's start changes nothing but the clock.
-            self.state.t = step.t;
-            self.tank.start_time = step.t;
-            self.started = true;
+        match self {
+            Run::SpringTank(r) => r.step(values, step),
+            Run::Truck(r) => r.step(values, step),
         }
-        let (t0, h, t_end) = (step.t, step.h, step.t + step.h);
-        let f = ports().force;
-        let liquid = |t: f64| {
-            // τ = h exactly at the end, so the end-of-step acceleration sees the very
-            // input value the layer extrapolates to t + h.
-            let tau = if t == t_end { h } else { t - t0 };
-            [0, 1].map(|i| step.inputs.value_at(values, f[i] as usize, tau))
-        };
-        let mut sys = self.tank.loaded(liquid);
-        match self.solver.integrate_to(&mut sys, &mut self.state, t_end) {
-            Ok(_) => {}
-            Err(e @ dynamics::Error::NewtonFailure { .. }) => {
-                return Err(ModelError::Discard(format!("integrator failed: {e}")))
-            }
-            Err(e) => return Err(invalid(format!("integrator: {e}"))),
-        }
-        let s = &self.state;
-        if !s.q.iter().chain(&s.v).chain(&s.vdot).all(|x| x.is_finite()) {
-            return Err(ModelError::Discard(format!(
-                "non-finite vehicle state at t = {t_end} s (q = {:?}, v = {:?})",
-                s.q, s.v
-            )));
-        }
-        Ok(())
     }
 
-    fn r(&self) -> [f64; 2] {
-        [self.state.q[0], self.state.q[1]]
-    }
-
-    fn v(&self) -> [f64; 2] {
-        [self.state.v[0], self.state.v[1]]
-    }
-
-    fn a(&self) -> [f64; 2] {
-        [self.state.vdot[0], self.state.vdot[1]]
-    }
-
-    fn write_outputs(&self, values: &mut Values) -> Result<(), ModelError> {
-        let p = ports();
-        let (r, v, a) = (self.r(), self.v(), self.a());
-        let z0 = self.tank.params().z0;
-        let mut set = |vr: u32, x: f64| values.real[vr as usize] = x;
-        for i in 0..3 {
-            let (ri, vi, ai) = if i < 2 { (r[i], v[i], a[i]) } else { (z0, 0.0, 0.0) };
-            set(p.r[i], ri);
-            set(p.v[i], vi);
-            set(p.a[i], ai);
-            set(p.w[i], 0.0);
-            set(p.dw[i], 0.0);
+    fn write_outputs(&mut self, values: &mut Values) -> Result<(), ModelError> {
+        match self {
+            Run::SpringTank(r) => r.write_outputs(values),
+            Run::Truck(r) => r.write_outputs(values),
         }
-        for (i, &vr) in p.q.iter().enumerate() {
-            set(vr, if i == 0 { 1.0 } else { 0.0 });
-        }
-        let spring = self.tank.spring_force(r);
-        set(p.spring[0], spring[0]);
-        set(p.spring[1], spring[1]);
-        let energy = self.tank.energy(r, v);
-        if !energy.is_finite() {
-            return Err(ModelError::Discard(format!("vehicle energy overflowed: {energy}")));
-        }
-        set(p.energy, energy);
-        Ok(())
-    }
-
-    /// d^k/dt^k (k = 1, 2) of output `vr` at the current point, along the equations
-    /// of motion with the liquid force following `rates`.
-    fn output_rate(&self, vr: u32, order: usize, rates: [[f64; 2]; 2]) -> f64 {
-        let p = ports();
-        let (r, v, a) = (self.r(), self.v(), self.a());
-        let (j, dj) = self.tank.jerk(self.state.t, v, a, rates);
-        let pick = |first: f64, second: f64| if order == 1 { first } else { second };
-        let k = self.tank.params().stiffness;
-        let m = self.tank.mass();
-        for i in 0..2 {
-            if vr == p.r[i] {
-                return pick(v[i], a[i]);
-            }
-            if vr == p.v[i] {
-                return pick(a[i], j[i]);
-            }
-            if vr == p.a[i] {
-                return pick(j[i], dj[i]);
-            }
-            if vr == p.spring[i] {
-                return -k[i] * pick(v[i], a[i]);
-            }
-        }
-        if vr == p.energy {
-            // E = ½ m |v|² + ½ Σ k r²:  Ė = m v·a + Σ k r v,  Ë = m (|a|² + v·j) + Σ k (v² + r a).
-            return (0..2)
-                .map(|i| {
-                    pick(
-                        m * v[i] * a[i] + k[i] * r[i] * v[i],
-                        m * (a[i] * a[i] + v[i] * j[i]) + k[i] * (v[i] * v[i] + r[i] * a[i]),
-                    )
-                })
-                .sum();
-        }
-        // z, the orientation and the angular motion are constant.
-        0.0
     }
 }
 
-/// The vehicle of vehicle.fmu (the `vehicle` parameter selects the model).
+/// The vehicle of vehicle.fmu.
 #[derive(Clone, Debug, Default)]
 pub struct VehicleModel {
     run: Option<Run>,
@@ -275,6 +75,10 @@ impl VehicleModel {
         self.run.as_mut().ok_or_else(|| invalid("model used before configuration"))
     }
 }
+
+/// State format: a flag byte (0 unconfigured, 1 spring tank, 2 truck), then the run's.
+const STATE_SPRING_TANK: u8 = 1;
+const STATE_TRUCK: u8 = 2;
 
 impl Model for VehicleModel {
     fn info() -> &'static ModelInfo {
@@ -304,91 +108,59 @@ impl Model for VehicleModel {
         run.write_outputs(values)
     }
 
-    /// Exact: the only input an output depends on directly is the horizontal liquid
-    /// force, through a_i = (… + f_i) / m_s, so ∂a_i/∂f_i = 1/m_s (i = x, y) and every
-    /// other partial derivative is zero.
     fn directional_derivative(
         &self,
-        _values: &Values,
+        values: &Values,
         d: &Derivative,
         out: &mut [f64],
     ) -> Result<(), ModelError> {
-        let p = ports();
-        let inverse_mass = 1.0 / self.run()?.tank.mass();
-        for (o, &unknown) in out.iter_mut().zip(d.unknowns) {
-            *o = 0.0;
-            for i in 0..2 {
-                if unknown == p.a[i] {
-                    // A known listed twice counts twice (J times the seed vector).
-                    let seed: f64 = d
-                        .knowns
-                        .iter()
-                        .zip(d.seed)
-                        .filter(|(&k, _)| k == p.force[i])
-                        .map(|(_, &s)| s)
-                        .sum();
-                    *o = seed * inverse_mass;
-                }
+        match self.run()? {
+            Run::SpringTank(r) => {
+                r.directional_derivative(d, out);
+                Ok(())
             }
+            Run::Truck(r) => r.directional_derivative(values, d, out),
         }
-        Ok(())
     }
 
-    /// Exact time derivatives along the equations of motion at the current state, with
-    /// the liquid force following its input rates (zero unless set before the step).
     fn output_derivatives(
         &self,
-        _values: &Values,
+        values: &Values,
         inputs: &InputDerivatives,
         vrs: &[u32],
         orders: &[i32],
         out: &mut [f64],
     ) -> Result<(), ModelError> {
-        let run = self.run()?;
-        let f = ports().force;
-        let (d1, d2): (Vec<f64>, Vec<f64>) =
-            (0..2).map(|i| inputs.rates_at(f[i] as usize, 0.0)).unzip();
-        let rates = [[d1[0], d1[1]], [d2[0], d2[1]]];
-        for ((o, &vr), &order) in out.iter_mut().zip(vrs).zip(orders) {
-            *o = run.output_rate(vr, order as usize, rates);
+        match self.run()? {
+            Run::SpringTank(r) => {
+                r.output_derivatives(inputs, vrs, orders, out);
+                Ok(())
+            }
+            Run::Truck(r) => r.output_derivatives(values, inputs, vrs, orders, out),
         }
-        Ok(())
     }
 
     fn write_state(&self, w: &mut StateWriter) {
         match &self.run {
             None => w.u8(0),
-            Some(run) => {
-                w.u8(1);
-                w.u8(run.started as u8);
-                w.f64(run.tank.start_time);
-                w.f64s(&run.state.to_vec());
+            Some(Run::SpringTank(r)) => {
+                w.u8(STATE_SPRING_TANK);
+                r.write_state(w);
+            }
+            Some(Run::Truck(r)) => {
+                w.u8(STATE_TRUCK);
+                r.write_state(w);
             }
         }
     }
 
     fn read_state(&mut self, r: &mut StateReader, values: &Values) -> Result<(), StateError> {
-        match r.u8()? {
-            0 => self.run = None,
-            1 => {
-                // The parameters travel in the values; they were valid when the state
-                // was taken, so they are again.
-                let mut run = Run::from(values)
-                    .map_err(|e| StateError::Invalid(format!("parameters: {e}")))?;
-                run.started = match r.u8()? {
-                    0 => false,
-                    1 => true,
-                    b => return Err(StateError::Invalid(format!("started flag {b}"))),
-                };
-                run.tank.start_time = r.f64()?;
-                let saved = r.f64s(run.state.serialized_len())?;
-                run.state
-                    .read_from(&saved)
-                    .map_err(|e| StateError::Invalid(format!("integrator state: {e}")))?;
-                self.run = Some(run);
-            }
+        self.run = match r.u8()? {
+            0 => None,
+            STATE_SPRING_TANK => Some(Run::SpringTank(SpringTankRun::read_state(r, values)?)),
+            STATE_TRUCK => Some(Run::Truck(Box::new(TruckRun::read_state(r, values)?))),
             b => return Err(StateError::Invalid(format!("model flag {b}"))),
-        }
+        };
         Ok(())
     }
 }

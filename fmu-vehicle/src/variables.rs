@@ -9,9 +9,21 @@ use fmi2::description::{DefaultExperiment, EnumerationType};
 use fmi2::slave::{leak, Capabilities, Depends, ModelInfo, Var, VariableTable};
 
 use crate::spring_tank::SpringTankParams;
+use crate::truck::{Maneuver, Road, Speed, TruckParams};
 
 /// Enumeration `Vehicle`: values of the `vehicle` parameter, one per vehicle model.
 pub const VEHICLE_SPRING_TANK: i32 = 1;
+/// The thesis's tanker truck ([`crate::truck`]).
+pub const VEHICLE_TRUCK: i32 = 2;
+
+/// Enumeration `Maneuver`: what drives the truck ([`crate::truck::Maneuver`]).
+pub const MANEUVER_STRAIGHT: i32 = 1;
+pub const MANEUVER_BRAKING: i32 = 2;
+pub const MANEUVER_LANE_CHANGE: i32 = 3;
+pub const MANEUVER_CURVE: i32 = 4;
+
+/// Number of wheels of the truck (tire outputs 1..10).
+pub const TIRE_COUNT: usize = 10;
 
 /// Internal step of the integrator [s]. 1 ms: the spring tank's 0.43-1 Hz modes get
 /// over 1000 steps per period, a phase error of generalized-alpha of (ωh)²/12 ≈ 3e-6
@@ -53,7 +65,7 @@ fn variables() -> Vec<Var> {
     let mut v = vec![
         Var::enumeration(
             "vehicle",
-            "Vehicle model: spring_tank = a tank on springs to ground, forced laterally",
+            "Vehicle model: spring_tank = a tank on springs to ground, forced laterally; truck = the thesis's tanker truck",
             "Vehicle",
             VEHICLE_SPRING_TANK,
         ),
@@ -98,6 +110,7 @@ fn variables() -> Vec<Var> {
         Var::parameter("solver.step", "Internal step of the implicit generalized-alpha integrator (at most; communication steps are met exactly)", "s", SOLVER_STEP).range(non_negative, None),
         Var::parameter("solver.rho_inf", "Spectral radius at infinity of generalized-alpha: 1 = trapezoidal rule, no numerical damping", "", SOLVER_RHO_INF).range(Some(0.0), Some(1.0)),
     ]);
+    v.extend(truck_parameters());
     v.extend(input_vector("wrench.f", "Force of the liquid on the tank", "N"));
     v.extend(input_vector(
         "wrench.t",
@@ -118,14 +131,11 @@ fn variables() -> Vec<Var> {
     }
     v.extend(output_vector("tank.v", "Velocity of the tank origin", "m/s", nothing));
     v.extend(output_vector("tank.w", "Angular velocity of the tank", "rad/s", nothing));
-    // a = (F - k r - c v + f) / m_s: direct feedthrough from the horizontal liquid
-    // force, none from f_z (the vertical support is rigid) nor from the torque.
-    v.extend(output_vector("tank.a", "Acceleration of the tank origin", "m/s2", |i| match i {
-        0 => Depends::On(vec!["wrench.f[1]"]),
-        1 => Depends::On(vec!["wrench.f[2]"]),
-        _ => Depends::Nothing,
-    }));
-    v.extend(output_vector("tank.dw", "Angular acceleration of the tank", "rad/s2", nothing));
+    // The accelerations follow from the wrench at once (M v̇ + C_qᵀλ = Q(wrench)):
+    // direct feedthrough. The spring tank uses only f_x and f_y; the truck all six.
+    let wrench = || Depends::On(WRENCH_INPUTS.to_vec());
+    v.extend(output_vector("tank.a", "Acceleration of the tank origin", "m/s2", |_| wrench()));
+    v.extend(output_vector("tank.dw", "Angular acceleration of the tank", "rad/s2", |_| wrench()));
     for (i, axis) in ["x", "y"].into_iter().enumerate() {
         v.push(Var::output(
             leak(format!("spring.force[{}]", i + 1)),
@@ -138,10 +148,107 @@ fn variables() -> Vec<Var> {
     }
     v.push(Var::output(
         "vehicle.energy",
-        "Kinetic energy of the tank plus the energy stored in its springs",
+        "Kinetic energy plus the energy stored in the springs (truck: and the potential energy of gravity, zero at ground level)",
         "J",
         Depends::Nothing,
     ));
+    v.extend(truck_outputs());
+    v
+}
+
+/// The six wrench inputs, on which the accelerations depend directly.
+const WRENCH_INPUTS: [&str; 6] =
+    ["wrench.f[1]", "wrench.f[2]", "wrench.f[3]", "wrench.t[1]", "wrench.t[2]", "wrench.t[3]"];
+
+/// Parameters of the truck and its maneuver (defaults: the thesis's, see
+/// [`Maneuver`] and [`TruckParams`]).
+fn truck_parameters() -> Vec<Var> {
+    let p = TruckParams::default();
+    let (lane, braking, curve) = (Maneuver::lane_change(), Maneuver::braking(), Maneuver::curve());
+    let Road::LaneChange { offset, length, .. } = lane.road else { unreachable!() };
+    let Speed::Braking { to, duration, start, .. } = braking.speed else { unreachable!() };
+    let Road::Curve { radius, spiral, .. } = curve.road else { unreachable!() };
+    let v0 = lane.speed.initial();
+    let non_negative = Some(0.0);
+    let mut v = vec![
+        Var::enumeration("maneuver", "What drives the truck (the front axle centre follows the road at the speed profile, the steering the road's curvature)", "Maneuver", MANEUVER_LANE_CHANGE),
+        Var::parameter("maneuver.speed", "Initial speed of the truck for the straight, braking and lane-change maneuvers (thesis Table 2.3: 55 mph)", "m/s", v0).range(non_negative, None),
+        Var::parameter("maneuver.start", "Time after the first step at which the lane change, the braking or the curve begins (straight driving before)", "s", start).range(non_negative, None),
+        Var::parameter("lane_change.offset", "Lateral offset of the lane change, positive to the left (thesis: 3.7 m)", "m", offset),
+        Var::parameter("lane_change.duration", "Duration of the lane change at the initial speed (thesis: 4 s)", "s", length / v0).range(non_negative, None),
+        Var::parameter("braking.speed", "Speed at the end of the braking (thesis: 20 mph = 8.9408 m/s)", "m/s", to).range(non_negative, None),
+        Var::parameter("braking.duration", "Duration of the braking; the deceleration is (V0 - V1) pi/(2T) sin(pi t/T)", "s", duration).range(non_negative, None),
+        Var::parameter("curve.radius", "Radius of the curve, positive for a left-hand curve, negative for a right-hand one (thesis: 150 ft = 45.72 m)", "m", radius),
+        Var::parameter("curve.speed", "Speed of the truck through the curve (thesis Table 2.3: 25 mph)", "m/s", curve.speed.initial()).range(non_negative, None),
+        Var::parameter("curve.spiral", "Length of the clothoid that leads into the curve", "m", spiral).range(non_negative, None),
+        Var::parameter("payload.mass", "Rigid payload welded to the tank at its origin (thesis Table 2.1, rigid fluid: 5464 kg); 0 when a liquid FMU is coupled", "kg", p.fluid.mass).range(non_negative, None),
+    ];
+    for (i, axis) in ["x", "y", "z"].into_iter().enumerate() {
+        v.push(
+            Var::parameter(
+                leak(format!("payload.inertia[{}]", i + 1)),
+                leak(format!("Principal moment of inertia of the payload about its centre of mass, {axis} axis (Table 2.1 rigid fluid: 1204, 11877, 12555 kg.m2)")),
+                "kg.m2",
+                p.fluid.inertia[i],
+            )
+            .range(non_negative, None),
+        );
+    }
+    for (i, axis) in ["x (forward)", "y (left)", "z (up)"].into_iter().enumerate() {
+        v.push(Var::parameter(
+            leak(format!("tank.position[{}]", i + 1)),
+            leak(format!("Tank origin in the truck's reference pose, {axis}: from the ground below the front axle centre (truck)")),
+            "m",
+            p.tank.pos[i],
+        ));
+    }
+    v
+}
+
+/// Outputs of the truck (zero for the spring tank).
+fn truck_outputs() -> Vec<Var> {
+    let mut v = Vec::new();
+    let kinds = [
+        ("tire.normal", "Normal force F_z of the ground on tire", "N"),
+        ("tire.lateral", "Lateral force F_y of the ground on tire", "N"),
+        ("tire.longitudinal", "Longitudinal force F_x of the ground on tire", "N"),
+    ];
+    for (prefix, what, unit) in kinds {
+        for k in 1..=TIRE_COUNT {
+            v.push(Var::output(
+                leak(format!("{prefix}[{k}]")),
+                leak(format!("{what} {k} (contact frame: x along the wheel's heading, y to its left; tire numbers in the documentation)")),
+                unit,
+                Depends::Nothing,
+            ));
+        }
+    }
+    v.extend([
+        Var::output(
+            "vehicle.speed",
+            "Forward speed of the sprung mass (velocity along its x axis)",
+            "m/s",
+            Depends::Nothing,
+        ),
+        Var::output(
+            "path.error",
+            "Horizontal distance of the driven front axle centre from its target on the road",
+            "m",
+            Depends::Nothing,
+        ),
+        Var::output(
+            "steering.angle[1]",
+            "Steering angle of the left front wheel relative to the axle, left turns positive",
+            "rad",
+            Depends::Nothing,
+        ),
+        Var::output(
+            "steering.angle[2]",
+            "Steering angle of the right front wheel relative to the axle, left turns positive",
+            "rad",
+            Depends::Nothing,
+        ),
+    ]);
     v
 }
 
@@ -154,15 +261,34 @@ pub fn info() -> &'static ModelInfo {
             model_identifier: "vehicle",
             description: "Vehicle carrying a liquid tank: takes the wrench of the liquid on the tank, returns the tank's motion",
             version: env!("CARGO_PKG_VERSION"),
-            enumerations: vec![EnumerationType::new(
-                "Vehicle",
-                "Vehicle model",
-                &[(
-                    "spring_tank",
-                    VEHICLE_SPRING_TANK,
-                    "Rigid tank translating in x and y on springs and dampers to ground, forced laterally (added-mass test)",
-                )],
-            )],
+            enumerations: vec![
+                EnumerationType::new(
+                    "Vehicle",
+                    "Vehicle model",
+                    &[
+                        (
+                            "spring_tank",
+                            VEHICLE_SPRING_TANK,
+                            "Rigid tank translating in x and y on springs and dampers to ground, forced laterally (added-mass test)",
+                        ),
+                        (
+                            "truck",
+                            VEHICLE_TRUCK,
+                            "The thesis's medium-duty tanker truck: 18 rigid bodies, Ackermann steering, brush tires, driven along a maneuver",
+                        ),
+                    ],
+                ),
+                EnumerationType::new(
+                    "Maneuver",
+                    "What drives the truck",
+                    &[
+                        ("straight", MANEUVER_STRAIGHT, "Straight road at constant speed"),
+                        ("braking", MANEUVER_BRAKING, "Straight road, braking from maneuver.speed to braking.speed"),
+                        ("lane_change", MANEUVER_LANE_CHANGE, "Lane change by lane_change.offset in lane_change.duration"),
+                        ("curve", MANEUVER_CURVE, "Constant-radius curve entered through a clothoid"),
+                    ],
+                ),
+            ],
             default_experiment: DefaultExperiment {
                 start_time: Some(0.0),
                 stop_time: Some(10.0),

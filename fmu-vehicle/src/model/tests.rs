@@ -9,11 +9,11 @@ use fmi2::types::{Status, StatusKind};
 use super::VehicleModel;
 use crate::variables::info;
 
-fn vr(name: &str) -> u32 {
+pub(super) fn vr(name: &str) -> u32 {
     info().variables.real_vr(name)
 }
 
-fn names(prefix: &str, n: usize) -> Vec<String> {
+pub(super) fn names(prefix: &str, n: usize) -> Vec<String> {
     (1..=n).map(|i| format!("{prefix}[{i}]")).collect()
 }
 
@@ -33,14 +33,18 @@ fn inputs() -> Vec<String> {
 }
 
 /// An instance of vehicle.fmu driven through the layer.
-struct Fmu {
-    i: Instance<VehicleModel>,
-    t: f64,
+pub(super) struct Fmu {
+    pub(super) i: Instance<VehicleModel>,
+    pub(super) t: f64,
 }
 
 impl Fmu {
     /// Instantiated, parameters and initial inputs set, initialized at `start`.
-    fn new(parameters: &[(&str, f64)], initial_inputs: &[(&str, f64)], start: f64) -> Fmu {
+    pub(super) fn new(
+        parameters: &[(&str, f64)],
+        initial_inputs: &[(&str, f64)],
+        start: f64,
+    ) -> Fmu {
         let mut f = Fmu::instantiate(parameters);
         f.i.setup_experiment(start, None).unwrap();
         f.i.enter_initialization_mode().unwrap();
@@ -50,37 +54,37 @@ impl Fmu {
         f
     }
 
-    fn instantiate(parameters: &[(&str, f64)]) -> Fmu {
+    pub(super) fn instantiate(parameters: &[(&str, f64)]) -> Fmu {
         let i = Instance::new(Logger::new(None, std::ptr::null_mut(), "test", false));
         let mut f = Fmu { i, t: 0.0 };
         f.set(parameters);
         f
     }
 
-    fn set(&mut self, values: &[(&str, f64)]) {
+    pub(super) fn set(&mut self, values: &[(&str, f64)]) {
         for (n, x) in values {
             self.i.set_real(&[vr(n)], &[*x]).unwrap();
         }
     }
 
-    fn get(&mut self, names: &[String]) -> Vec<f64> {
+    pub(super) fn get(&mut self, names: &[String]) -> Vec<f64> {
         let vrs: Vec<u32> = names.iter().map(|n| vr(n)).collect();
         let mut out = vec![0.0; vrs.len()];
         self.i.get_real(&vrs, &mut out).unwrap();
         out
     }
 
-    fn one(&mut self, name: &str) -> f64 {
+    pub(super) fn one(&mut self, name: &str) -> f64 {
         self.get(&[name.to_string()])[0]
     }
 
-    fn step(&mut self, h: f64) {
+    pub(super) fn step(&mut self, h: f64) {
         self.i.do_step(self.t, h).unwrap();
         self.t += h;
     }
 
     /// J[unknowns, knowns] column by column with unit seeds.
-    fn jacobian(&mut self, unknowns: &[String], knowns: &[String]) -> Vec<Vec<f64>> {
+    pub(super) fn jacobian(&mut self, unknowns: &[String], knowns: &[String]) -> Vec<Vec<f64>> {
         let u: Vec<u32> = unknowns.iter().map(|n| vr(n)).collect();
         knowns
             .iter()

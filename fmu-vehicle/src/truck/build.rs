@@ -46,6 +46,15 @@ pub struct Truck {
     pub first_spring: usize,
 }
 
+impl std::fmt::Debug for Truck {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Truck")
+            .field("bodies", &self.mb.n_bodies())
+            .field("maneuver", &self.maneuver)
+            .finish_non_exhaustive()
+    }
+}
+
 const IDENTITY: Vector4<f64> = Vector4::new(1.0, 0.0, 0.0, 0.0);
 
 fn body(name: &str, mass: f64, inertia: Matrix3<f64>) -> Body {

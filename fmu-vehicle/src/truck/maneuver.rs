@@ -144,7 +144,117 @@ pub struct Maneuver {
     pub speed: Speed,
 }
 
+/// A maneuver as a user states it: what happens after the straight run-in.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum ManeuverKind {
+    /// Straight on at the initial speed.
+    Straight,
+    /// Brake to `to` \[m/s\] over `duration` \[s\].
+    Braking { to: f64, duration: f64 },
+    /// Move `offset` \[m\] to the left (negative: right) in `duration` \[s\].
+    LaneChange { offset: f64, duration: f64 },
+    /// A curve of signed `radius` \[m\] (positive: left) after a clothoid of
+    /// `spiral` \[m\].
+    Curve { radius: f64, spiral: f64 },
+}
+
+/// A maneuver that cannot be driven, with the setting at fault.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[error("{field} = {value}: {reason}")]
+pub struct ManeuverError {
+    pub field: &'static str,
+    pub value: f64,
+    pub reason: &'static str,
+}
+
+fn require(
+    ok: bool,
+    field: &'static str,
+    value: f64,
+    reason: &'static str,
+) -> Result<(), ManeuverError> {
+    if ok && value.is_finite() {
+        Ok(())
+    } else {
+        Err(ManeuverError { field, value, reason })
+    }
+}
+
+/// Run-in of the thesis maneuvers \[s\]: one second straight, time for the start-up
+/// transient of the tires to die down (their vertical modes are damped in 0.3 s).
+const RUN_IN: f64 = 1.0;
+
 impl Maneuver {
+    /// `kind` after `start` \[s\] of straight driving at `speed` \[m/s\]. The curve's
+    /// radius must exceed `wheelbase` \[m\] (the Ackermann angle of a tighter turn does
+    /// not exist).
+    pub fn new(
+        kind: ManeuverKind,
+        speed: f64,
+        start: f64,
+        wheelbase: f64,
+    ) -> Result<Maneuver, ManeuverError> {
+        require(speed >= 0.0, "speed", speed, "the speed must not be negative")?;
+        require(start >= 0.0, "start", start, "the start time must not be negative")?;
+        let run_in = speed * start;
+        let constant = Speed::Constant(speed);
+        Ok(match kind {
+            ManeuverKind::Straight => Maneuver { road: Road::Straight, speed: constant },
+            ManeuverKind::Braking { to, duration } => {
+                require(
+                    (0.0..=speed).contains(&to),
+                    "to",
+                    to,
+                    "the final speed must be in [0, speed]",
+                )?;
+                require(
+                    duration > 0.0,
+                    "duration",
+                    duration,
+                    "the braking needs a positive duration",
+                )?;
+                let speed = Speed::Braking { from: speed, to, start, duration };
+                Maneuver { road: Road::Straight, speed }
+            }
+            ManeuverKind::LaneChange { offset, duration } => {
+                require(
+                    duration > 0.0,
+                    "duration",
+                    duration,
+                    "the lane change needs a positive duration",
+                )?;
+                require(speed > 0.0, "speed", speed, "a lane change needs a positive speed")?;
+                require(offset.is_finite(), "offset", offset, "the offset must be finite")?;
+                let road = Road::LaneChange { start: run_in, length: speed * duration, offset };
+                Maneuver { road, speed: constant }
+            }
+            ManeuverKind::Curve { radius, spiral } => {
+                require(
+                    radius.abs() > wheelbase,
+                    "radius",
+                    radius,
+                    "the curve radius must exceed the wheelbase",
+                )?;
+                require(spiral > 0.0, "spiral", spiral, "the clothoid needs a positive length")?;
+                // The series of `clothoid` holds while the spiral turns ≤ 1 rad.
+                require(
+                    spiral <= 2.0 * radius.abs(),
+                    "spiral",
+                    spiral,
+                    "the clothoid must turn by at most 1 rad (spiral <= 2 |radius|)",
+                )?;
+                let road =
+                    Road::Curve { start: run_in, spiral, radius: radius.abs(), left: radius > 0.0 };
+                Maneuver { road, speed: constant }
+            }
+        })
+    }
+
+    fn thesis(kind: ManeuverKind, speed: f64) -> Maneuver {
+        let wheelbase = super::TruckParams::default().wheelbase;
+        Maneuver::new(kind, speed, RUN_IN, wheelbase).expect("the thesis maneuvers are valid")
+    }
+
     /// Straight at constant `speed` \[m/s\].
     pub fn straight(speed: f64) -> Maneuver {
         Maneuver { road: Road::Straight, speed: Speed::Constant(speed) }
@@ -154,20 +264,13 @@ impl Maneuver {
     /// t = 1 s over 5 s, a peak deceleration of 15.65 m/s · π/10 s = 4.9 m/s² (0.5 g,
     /// firm service braking of a loaded truck; the thesis gives only Fig. 2.13).
     pub fn braking() -> Maneuver {
-        Maneuver {
-            road: Road::Straight,
-            speed: Speed::Braking { from: 55.0 * MPH, to: 20.0 * MPH, start: 1.0, duration: 5.0 },
-        }
+        Maneuver::thesis(ManeuverKind::Braking { to: 20.0 * MPH, duration: 5.0 }, 55.0 * MPH)
     }
 
     /// Thesis Sec. 2.9.2: 3.7 m to the left in 4 s at 55 mph, starting 1 s in
     /// (X₀ = V · 1 s, ℓ = V · 4 s = 98.3 m).
     pub fn lane_change() -> Maneuver {
-        let v = 55.0 * MPH;
-        Maneuver {
-            road: Road::LaneChange { start: v, length: 4.0 * v, offset: 3.7 },
-            speed: Speed::Constant(v),
-        }
+        Maneuver::thesis(ManeuverKind::LaneChange { offset: 3.7, duration: 4.0 }, 55.0 * MPH)
     }
 
     /// Thesis Sec. 2.9.3: a 150 ft (45.72 m) left curve at 25 mph on a flat road.
@@ -175,11 +278,7 @@ impl Maneuver {
     /// shows a transition but not its length; 20 m is a short ramp spiral, 1.8 s at
     /// 25 mph, giving a lateral jerk of V³/(R ℓ) = 1.5 m/s³).
     pub fn curve() -> Maneuver {
-        let v = 25.0 * MPH;
-        Maneuver {
-            road: Road::Curve { start: v, spiral: 20.0, radius: 150.0 * 0.3048, left: true },
-            speed: Speed::Constant(v),
-        }
+        Maneuver::thesis(ManeuverKind::Curve { radius: 150.0 * 0.3048, spiral: 20.0 }, 25.0 * MPH)
     }
 
     /// Road point, tangent and curvature at time t \[s\].

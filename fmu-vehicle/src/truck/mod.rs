@@ -40,7 +40,7 @@ mod steering;
 mod tire_element;
 
 pub use build::Truck;
-pub use maneuver::{Maneuver, Road, Speed, MPH};
+pub use maneuver::{Maneuver, ManeuverError, ManeuverKind, Road, Speed, MPH};
 pub use params::{composite, Point, TruckParams, STANDARD_GRAVITY};
 pub use settle::Settled;
 pub use steering::SteeringGeometry;

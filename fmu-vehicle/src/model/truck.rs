@@ -1,0 +1,425 @@
+//! The thesis truck ([`crate::truck`]) behind the FMI layer: its parameters and
+//! maneuver from the value arrays, the liquid's wrench applied at the tank origin, the
+//! integration of a step sub-step by sub-step (the wrench following the inputs'
+//! polynomial), and the outputs: the tank frame's motion, tire forces, speed, path
+//! error and steering angles.
+//!
+//! Time: the maneuver's clock starts at the first fmi2DoStep (the model is not told
+//! the start time before); the integrator runs on that clock.
+
+use fmi2::slave::{
+    Derivative, InputDerivatives, ModelError, StateError, StateReader, StateWriter, Step, Values,
+};
+use nalgebra::{Vector3, Vector4};
+
+use dynamics::multibody::Motion;
+use dynamics::{State, System};
+
+use super::ports::{invalid, ports, Ports};
+use crate::solver::Solver;
+use crate::truck::{Maneuver, ManeuverKind, Truck, TruckParams};
+use crate::variables::{
+    MANEUVER_BRAKING, MANEUVER_CURVE, MANEUVER_LANE_CHANGE, MANEUVER_STRAIGHT, TIRE_COUNT,
+};
+
+/// Wrench (force, torque about the tank origin), world frame [N, N·m].
+type Wrench = [f64; 6];
+
+const IDENTITY: Vector4<f64> = Vector4::new(1.0, 0.0, 0.0, 0.0);
+
+/// Norm of the scaled seed of the directional derivative \[N or N·m\]: the
+/// accelerations are affine in the wrench, so the difference quotient is exact up to
+/// rounding, and 1e4 N (a few percent of the truck's weight) keeps the cancellation
+/// at ~1e-15 of the accelerations' size.
+const SEED_NORM: f64 = 1e4;
+
+/// Time step \[s\] of the output derivatives' differences along the trajectory: the
+/// truncation error ε² y'''/6 stays below 1e-6 of the outputs for the truck's
+/// motions (jerks of tens of m/s³), the rounding of the consistent accelerations
+/// (~1e-12 relative) below 1e-5 of the second derivatives.
+const TRAJECTORY_STEP: f64 = 1e-3;
+
+/// The truck in motion. Not cloned with it: the assembled multibody (rebuilt from the
+/// parameters on first use, which is cheap) and the integrator's factors.
+#[derive(Debug)]
+pub(super) struct TruckRun {
+    params: TruckParams,
+    maneuver: Maneuver,
+    solver: Solver,
+    /// q, v, v̇ on the maneuver's clock.
+    state: State,
+    /// FMU time of the maneuver's t = 0 (None before the first step).
+    origin: Option<f64>,
+    /// Tank origin from the sprung mass's centre of mass, sprung-mass frame \[m\].
+    tank_offset: Vector3<f64>,
+    truck: Option<Box<Truck>>,
+}
+
+impl Clone for TruckRun {
+    fn clone(&self) -> TruckRun {
+        TruckRun {
+            params: self.params.clone(),
+            maneuver: self.maneuver,
+            solver: self.solver.clone(),
+            state: self.state.clone(),
+            origin: self.origin,
+            tank_offset: self.tank_offset,
+            truck: None,
+        }
+    }
+}
+
+/// The maneuver of the parameters, its errors named by the FMU's variables.
+fn maneuver(values: &Values, wheelbase: f64) -> Result<Maneuver, ModelError> {
+    let p = ports();
+    let r = |vr: u32| values.real[vr as usize];
+    let mut speed = (r(p.speed), "maneuver.speed");
+    let (kind, names): (ManeuverKind, &[(&str, &str)]) = match values.integer[p.maneuver as usize] {
+        MANEUVER_STRAIGHT => (ManeuverKind::Straight, &[]),
+        MANEUVER_BRAKING => (
+            ManeuverKind::Braking { to: r(p.braking_speed), duration: r(p.braking_duration) },
+            &[("to", "braking.speed"), ("duration", "braking.duration")],
+        ),
+        MANEUVER_LANE_CHANGE => (
+            ManeuverKind::LaneChange { offset: r(p.lane_offset), duration: r(p.lane_duration) },
+            &[("offset", "lane_change.offset"), ("duration", "lane_change.duration")],
+        ),
+        MANEUVER_CURVE => {
+            speed = (r(p.curve_speed), "curve.speed");
+            (
+                ManeuverKind::Curve { radius: r(p.curve_radius), spiral: r(p.curve_spiral) },
+                &[("radius", "curve.radius"), ("spiral", "curve.spiral")],
+            )
+        }
+        other => return Err(invalid(format!("maneuver = {other} is not a Maneuver"))),
+    };
+    Maneuver::new(kind, speed.0, r(p.start), wheelbase).map_err(|e| {
+        let common = [("speed", speed.1), ("start", "maneuver.start")];
+        let name =
+            common.iter().chain(names).find(|(f, _)| *f == e.field).map_or(e.field, |(_, n)| *n);
+        invalid(format!("{name} = {}: {}", e.value, e.reason))
+    })
+}
+
+/// The truck's data from the parameters: the thesis truck with the payload and the
+/// tank where they say.
+fn truck_params(values: &Values) -> Result<TruckParams, ModelError> {
+    let p = ports();
+    let r = |vr: u32| values.real[vr as usize];
+    let mut params = TruckParams::default();
+    let mass = r(p.payload_mass);
+    let inertia = Vector3::from(p.payload_inertia.map(r));
+    let position = Vector3::from(p.tank_position.map(r));
+    if !(mass >= 0.0 && mass.is_finite()) {
+        return Err(invalid(format!("payload.mass = {mass} kg must be finite and >= 0")));
+    }
+    if !inertia.iter().all(|j| *j >= 0.0 && j.is_finite()) {
+        return Err(invalid(format!("payload.inertia = {inertia:?}: moments must be >= 0")));
+    }
+    // The moments of a rigid body obey the triangle inequality J_a ≤ J_b + J_c.
+    let (a, b, c) = (inertia.x, inertia.y, inertia.z);
+    if mass > 0.0 && (a > b + c || b > a + c || c > a + b) {
+        return Err(invalid(format!(
+            "payload.inertia = ({a}, {b}, {c}) kg.m2 is not a rigid body's (J_a <= J_b + J_c)"
+        )));
+    }
+    if !position.iter().all(|x| x.is_finite()) || position.z <= 0.0 {
+        return Err(invalid(format!(
+            "tank.position = {position:?} m must be finite and above the ground"
+        )));
+    }
+    params.payload = mass > 0.0;
+    params.fluid.mass = mass;
+    params.fluid.inertia = inertia;
+    params.fluid.pos = position;
+    params.tank.pos = position;
+    Ok(params)
+}
+
+impl TruckRun {
+    /// From the parameters: the truck in its reference pose (the hand-calculated
+    /// equilibrium), moving at the initial speed with every wheel rolling freely.
+    pub(super) fn from(values: &Values) -> Result<TruckRun, ModelError> {
+        let p = ports();
+        let params = truck_params(values)?;
+        let maneuver = maneuver(values, params.wheelbase)?;
+        let solver = Solver::new(values.real[p.step as usize], values.real[p.rho_inf as usize])
+            .map_err(|e| invalid(format!("solver.step, solver.rho_inf: {e}")))?;
+        let truck = Truck::new(params.clone(), Some(maneuver));
+        let q = truck.mb.reference_q();
+        let v = truck.rolling_velocities(&q, maneuver.speed.initial());
+        let sprung = truck.sprung.0;
+        let centre = Vector3::new(q[7 * sprung], q[7 * sprung + 1], q[7 * sprung + 2]);
+        Ok(TruckRun {
+            tank_offset: params.tank.pos - centre,
+            state: State::new(0.0, &q, &v, truck.mb.n_c()),
+            params,
+            maneuver,
+            solver,
+            origin: None,
+            truck: Some(Box::new(truck)),
+        })
+    }
+
+    fn build(&self) -> Truck {
+        Truck::new(self.params.clone(), Some(self.maneuver))
+    }
+
+    fn truck_and_solver(&mut self) -> (&mut Truck, &mut Solver, &mut State) {
+        if self.truck.is_none() {
+            self.truck = Some(Box::new(self.build()));
+        }
+        let truck = self.truck.as_mut().expect("built above");
+        (truck, &mut self.solver, &mut self.state)
+    }
+
+    /// The wrench inputs at τ into the current step.
+    fn wrench_at(values: &Values, inputs: &InputDerivatives, tau: f64) -> Wrench {
+        let p = ports();
+        let vrs = [p.force, p.torque].concat();
+        std::array::from_fn(|k| inputs.value_at(values, vrs[k] as usize, tau))
+    }
+
+    fn apply(truck: &mut Truck, offset: Vector3<f64>, w: &Wrench) {
+        let (f, t) = (Vector3::new(w[0], w[1], w[2]), Vector3::new(w[3], w[4], w[5]));
+        truck.mb.set_load(truck.sprung, f, offset, t);
+    }
+
+    /// Consistent accelerations at the start, from the current inputs.
+    pub(super) fn initialize(&mut self, values: &Values) -> Result<(), ModelError> {
+        let wrench = Self::wrench_at(values, &InputDerivatives::zero(values.real.len()), 0.0);
+        let offset = self.tank_offset;
+        let (truck, solver, state) = self.truck_and_solver();
+        Self::apply(truck, offset, &wrench);
+        solver
+            .initialize(&mut truck.mb, state)
+            .map_err(|e| invalid(format!("initial state: {e}")))?;
+        Ok(())
+    }
+
+    /// Integrates over the step in even sub-steps of at most solver.step, the wrench at
+    /// each sub-step's end from the inputs' polynomial.
+    pub(super) fn step(&mut self, values: &Values, step: &Step) -> Result<(), ModelError> {
+        let origin = *self.origin.get_or_insert(step.t);
+        let offset = self.tank_offset;
+        let h_max = self.solver.params().h;
+        let n = ((step.h / h_max) * (1.0 - 1e-12)).ceil().max(1.0) as usize;
+        let (truck, solver, state) = self.truck_and_solver();
+        let t0 = state.t;
+        let t_end = step.t + step.h - origin;
+        for k in 1..=n {
+            let tau = if k == n { step.h } else { step.h * k as f64 / n as f64 };
+            Self::apply(truck, offset, &Self::wrench_at(values, step.inputs, tau));
+            let target = if k == n { t_end } else { t0 + tau };
+            match solver.integrate_to(&mut truck.mb, state, target) {
+                Ok(_) => {}
+                Err(e @ dynamics::Error::NewtonFailure { .. }) => {
+                    return Err(ModelError::Discard(format!("truck integrator failed: {e}")))
+                }
+                Err(e) => return Err(invalid(format!("truck integrator: {e}"))),
+            }
+        }
+        if !state.q.iter().chain(&state.v).chain(&state.vdot).all(|x| x.is_finite()) {
+            return Err(ModelError::Discard(format!(
+                "non-finite truck state at t = {} s",
+                step.t + step.h
+            )));
+        }
+        Ok(())
+    }
+
+    /// Motion of the tank frame (origin `tank_offset` on the sprung mass, axes the
+    /// sprung mass's).
+    fn tank_motion(&self, truck: &Truck, s: &State) -> Motion {
+        truck.mb.frame_motion(truck.sprung, &self.tank_offset, &IDENTITY, &s.q, &s.v, &s.vdot)
+    }
+
+    pub(super) fn write_outputs(&mut self, values: &mut Values) -> Result<(), ModelError> {
+        let truck = match self.truck.take() {
+            Some(t) => t,
+            None => Box::new(self.build()),
+        };
+        let result = self.write_outputs_of(&truck, &self.state.clone(), values);
+        self.truck = Some(truck);
+        result
+    }
+
+    fn write_outputs_of(
+        &self,
+        truck: &Truck,
+        s: &State,
+        values: &mut Values,
+    ) -> Result<(), ModelError> {
+        let p: &Ports = ports();
+        let m = self.tank_motion(truck, s);
+        let mut set = |vr: u32, x: f64| values.real[vr as usize] = x;
+        for i in 0..3 {
+            set(p.r[i], m.r[i]);
+            set(p.v[i], m.v[i]);
+            set(p.w[i], m.w[i]);
+            set(p.a[i], m.a[i]);
+            set(p.dw[i], m.dw[i]);
+        }
+        for i in 0..4 {
+            set(p.q[i], m.p[i]);
+        }
+        let tires = truck.tire_outputs(&s.q, &s.v);
+        for k in 0..TIRE_COUNT {
+            let (fz, fy, fx) = tires[k].map_or((0.0, 0.0, 0.0), |o| (o.fz, o.brush.fy, o.brush.fx));
+            set(p.tire_normal[k], fz);
+            set(p.tire_lateral[k], fy);
+            set(p.tire_longitudinal[k], fx);
+        }
+        let sprung = truck.mb.motion(truck.sprung, &s.q, &s.v, &s.vdot);
+        set(p.vehicle_speed, (sprung.rotation().transpose() * sprung.v).x);
+        set(p.path_error, truck.path_error(s.t, &s.q));
+        let angles = truck.steering_angles(&s.q);
+        set(p.steering[0], angles[0]);
+        set(p.steering[1], angles[1]);
+        set(p.spring[0], 0.0);
+        set(p.spring[1], 0.0);
+        let (kinetic, potential) = truck.mb.energy(&s.q, &s.v);
+        let energy = kinetic + potential;
+        if !energy.is_finite() {
+            return Err(ModelError::Discard(format!("truck energy overflowed: {energy}")));
+        }
+        set(p.energy, energy);
+        Ok(())
+    }
+
+    /// Consistent accelerations at (t, q, v) of `state` under `wrench`, on a fresh
+    /// truck and integrator (the query methods take `&self`).
+    fn accelerations(&self, state: &State, wrench: &Wrench) -> Result<State, ModelError> {
+        let mut truck = self.build();
+        Self::apply(&mut truck, self.tank_offset, wrench);
+        let mut solver = self.solver.clone();
+        let mut s = state.clone();
+        solver
+            .initialize(&mut truck.mb, &mut s)
+            .map_err(|e| invalid(format!("accelerations at t = {}: {e}", s.t)))?;
+        Ok(s)
+    }
+
+    /// J·seed for tank.a and tank.dw over the wrench inputs (every other pair is 0):
+    /// the accelerations are affine in the wrench at fixed (t, q, v), so one scaled
+    /// difference of two consistent-acceleration solves is exact up to rounding.
+    pub(super) fn directional_derivative(
+        &self,
+        values: &Values,
+        d: &Derivative,
+        out: &mut [f64],
+    ) -> Result<(), ModelError> {
+        let p = ports();
+        let wrench_vrs = [p.force, p.torque].concat();
+        let mut seed = [0.0; 6];
+        for (&known, &s) in d.knowns.iter().zip(d.seed) {
+            if let Some(k) = wrench_vrs.iter().position(|&vr| vr == known) {
+                seed[k] += s;
+            }
+        }
+        out.fill(0.0);
+        let norm = seed.iter().map(|s| s * s).sum::<f64>().sqrt();
+        if norm == 0.0 {
+            return Ok(());
+        }
+        let scale = SEED_NORM / norm;
+        let base = Self::wrench_at(values, &InputDerivatives::zero(values.real.len()), 0.0);
+        let pushed: Wrench = std::array::from_fn(|k| base[k] + scale * seed[k]);
+        let truck = self.build();
+        let (a0, a1) =
+            (self.accelerations(&self.state, &base)?, self.accelerations(&self.state, &pushed)?);
+        let (m0, m1) = (self.tank_motion(&truck, &a0), self.tank_motion(&truck, &a1));
+        for (o, &unknown) in out.iter_mut().zip(d.unknowns) {
+            for i in 0..3 {
+                if unknown == p.a[i] {
+                    *o = (m1.a[i] - m0.a[i]) / scale;
+                } else if unknown == p.dw[i] {
+                    *o = (m1.dw[i] - m0.dw[i]) / scale;
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// The state τ along the trajectory by Taylor's series to the jerk j, made
+    /// consistent in acceleration under the inputs at τ.
+    fn state_along(
+        &self,
+        values: &Values,
+        inputs: &InputDerivatives,
+        tau: f64,
+        jerk: &[f64],
+    ) -> Result<State, ModelError> {
+        let s = &self.state;
+        let mut x = s.clone();
+        x.t = s.t + tau;
+        for i in 0..s.q.len() {
+            let (v, a, j) = (s.v[i], s.vdot[i], jerk[i]);
+            x.q[i] += tau * v + tau * tau / 2.0 * a + tau.powi(3) / 6.0 * j;
+            x.v[i] += tau * a + tau * tau / 2.0 * j;
+        }
+        self.accelerations(&x, &Self::wrench_at(values, inputs, tau))
+    }
+
+    /// d^k/dt^k (k = 1, 2) of outputs by central differences along the trajectory over
+    /// ±ε ([`TRAJECTORY_STEP`]): the state extrapolated by Taylor's series with the
+    /// jerk (itself a difference of consistent accelerations), the inputs following
+    /// their rates. O(ε²) accurate for every output.
+    pub(super) fn output_derivatives(
+        &self,
+        values: &Values,
+        inputs: &InputDerivatives,
+        vrs: &[u32],
+        orders: &[i32],
+        out: &mut [f64],
+    ) -> Result<(), ModelError> {
+        let e = TRAJECTORY_STEP;
+        let zero = vec![0.0; self.state.q.len()];
+        let (ap, am) = (
+            self.state_along(values, inputs, e, &zero)?,
+            self.state_along(values, inputs, -e, &zero)?,
+        );
+        let jerk: Vec<f64> =
+            ap.vdot.iter().zip(&am.vdot).map(|(p, m)| (p - m) / (2.0 * e)).collect();
+        let truck = self.build();
+        let sample = |tau: f64| -> Result<Values, ModelError> {
+            let s = self.state_along(values, inputs, tau, &jerk)?;
+            let mut v = values.clone();
+            self.write_outputs_of(&truck, &s, &mut v)?;
+            Ok(v)
+        };
+        let (yp, y0, ym) = (sample(e)?, sample(0.0)?, sample(-e)?);
+        for ((o, &vr), &order) in out.iter_mut().zip(vrs).zip(orders) {
+            let (p, c, m) = (yp.real[vr as usize], y0.real[vr as usize], ym.real[vr as usize]);
+            *o = if order == 1 { (p - m) / (2.0 * e) } else { (p - 2.0 * c + m) / (e * e) };
+        }
+        Ok(())
+    }
+
+    pub(super) fn write_state(&self, w: &mut StateWriter) {
+        match self.origin {
+            None => w.u8(0),
+            Some(t) => {
+                w.u8(1);
+                w.f64(t);
+            }
+        }
+        w.f64s(&self.state.to_vec());
+    }
+
+    /// The run of `values`' parameters at the saved state.
+    pub(super) fn read_state(r: &mut StateReader, values: &Values) -> Result<TruckRun, StateError> {
+        let mut run =
+            TruckRun::from(values).map_err(|e| StateError::Invalid(format!("parameters: {e}")))?;
+        run.origin = match r.u8()? {
+            0 => None,
+            1 => Some(r.f64()?),
+            b => return Err(StateError::Invalid(format!("origin flag {b}"))),
+        };
+        let saved = r.f64s(run.state.serialized_len())?;
+        run.state
+            .read_from(&saved)
+            .map_err(|e| StateError::Invalid(format!("integrator state: {e}")))?;
+        Ok(run)
+    }
+}
