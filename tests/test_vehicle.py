@@ -112,14 +112,17 @@ def test_ports_are_the_contract_of_design_md_mirrored(vehicle_md, md):
     assert cs.canHandleVariableCommunicationStepSize and cs.canInterpolateInputs
     assert cs.maxOutputDerivativeOrder == 2
     items = [i.name for i in vehicle_md.typeDefinitions[0].items]
-    assert items == ["spring_tank"]
+    assert items == ["spring_tank", "truck"]
 
 
-def test_model_structure_declares_the_feedthrough_from_the_horizontal_force(vehicle_md):
+def test_model_structure_declares_the_feedthrough_from_the_wrench(vehicle_md):
+    """The accelerations depend directly on the wrench (the truck's on all six inputs,
+    the spring tank's on two of them: the declaration is their union); nothing else
+    does."""
     deps = {u.variable.name: sorted(d.name for d in u.dependencies) for u in vehicle_md.outputs}
-    assert deps.pop("tank.a[1]") == ["wrench.f[1]"]
-    assert deps.pop("tank.a[2]") == ["wrench.f[2]"]
-    assert set(deps) == set(OUTPUTS) - {"tank.a[1]", "tank.a[2]"}
+    for name in A + DW:
+        assert deps.pop(name) == sorted(WRENCH), name
+    assert set(OUTPUTS) - set(A + DW) <= set(deps)
     assert all(d == [] for d in deps.values())
 
 
@@ -239,7 +242,7 @@ def test_out_of_range_values_are_refused_when_set(new_vehicle):
     s = new_vehicle()
     expect_error(s, "fmi2SetReal", "outside its range", s.set, {"solver.rho_inf": 1.5})
     s = new_vehicle()
-    expect_error(s, "fmi2SetInteger", "not one of its allowed values", s.fmu.setInteger, s.vr(["vehicle"]), [2])
+    expect_error(s, "fmi2SetInteger", "not one of its allowed values", s.fmu.setInteger, s.vr(["vehicle"]), [3])
 
 
 def test_misuse_of_a_running_vehicle(new_vehicle):
