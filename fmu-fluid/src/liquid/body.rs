@@ -12,11 +12,17 @@
 //! Analytic blocks: M = M_s ⊗ I3; D = M_s ⊗ 2ω̃ − ∂Q_int/∂ė; K = M_s ⊗ (α̃ + ω̃ω̃) −
 //! ∂Q_int/∂e (viscous part neglected, see [`super::internal_tangent`]). Gravity and the
 //! translational load do not depend on the state.
+//!
+//! With a [`Contact`] set ([`LiquidBody::with_contact`]) the residual also loses the
+//! penalty contact force, r −= Q_c, with D −= ∂Q_c/∂ė and K −= ∂Q_c/∂e in the element
+//! blocks (same sparsity), and the wrench gains its reaction −Σ F_p, −Σ r_p × F_p.
+//! Without one the body is exactly the walls-only body.
 
 use dynamics::{Block, Blocks, ModelError, Pattern, Point, System, Tangent};
 use nalgebra::Vector3;
 
 use super::assembly::{BlockSink, Triplets};
+use super::contact::{Contact, ContactSummary};
 use super::error::LiquidError;
 use super::internal::{add_element_force, InternalCoefficients};
 use super::internal_tangent::{element_tangent, TangentScratch};
@@ -25,7 +31,7 @@ use super::mesh::{BoxMesh, Mesh};
 use super::motion::TankMotion;
 use super::params::LiquidParams;
 use super::walls::{Dofs, FIXED};
-use super::wrench::{generalized_wrench, LiquidWrench};
+use super::wrench::{generalized_wrench, LiquidWrench, Wrench};
 use crate::ancf::{ElementCoordinates, ElementQuadrature, COORDINATE_COUNT};
 
 /// Reference positions within this of a wall plane are on the wall \[m\].
@@ -50,6 +56,8 @@ struct Work {
     el_v: ElementCoordinates,
     el_q: ElementCoordinates,
     tangent: TangentScratch,
+    /// Σ F_p and Σ r_p × F_p of the contact on the liquid at the last residual.
+    contact_wrench: Wrench,
 }
 
 /// The liquid body: mesh, walls, parameters, the tank's motion and scratch.
@@ -62,6 +70,7 @@ pub struct LiquidBody {
     mass: GlobalMass,
     passes: Vec<Pass>,
     element_free: Vec<[usize; COORDINATE_COUNT]>,
+    contact: Option<Contact>,
     work: Work,
 }
 
@@ -72,6 +81,33 @@ fn quadratures(mesh: &Mesh, order: usize) -> Result<Vec<ElementQuadrature>, Liqu
 impl LiquidBody {
     /// The liquid of `mesh` with the coordinates fixed by `dofs`.
     pub fn new(mesh: Mesh, dofs: Dofs, params: LiquidParams) -> Result<LiquidBody, LiquidError> {
+        Self::build(mesh, dofs, params, None)
+    }
+
+    /// The liquid of `mesh` held by the penalty `contact` (built for this mesh) and by
+    /// whatever `dofs` fixes (often nothing: [`Dofs::from_mask`] of all false).
+    pub fn with_contact(
+        mesh: Mesh,
+        dofs: Dofs,
+        params: LiquidParams,
+        contact: Contact,
+    ) -> Result<LiquidBody, LiquidError> {
+        if contact.element_count() != mesh.element_count() {
+            return Err(LiquidError::Length {
+                what: "contact elements",
+                got: contact.element_count(),
+                expected: mesh.element_count(),
+            });
+        }
+        Self::build(mesh, dofs, params, Some(contact))
+    }
+
+    fn build(
+        mesh: Mesh,
+        dofs: Dofs,
+        params: LiquidParams,
+        contact: Option<Contact>,
+    ) -> Result<LiquidBody, LiquidError> {
         params.validate()?;
         if dofs.global_count() != mesh.coordinate_count() {
             return Err(LiquidError::Length {
@@ -100,6 +136,7 @@ impl LiquidBody {
             el_v: z,
             el_q: z,
             tangent: TangentScratch::new(max_points),
+            contact_wrench: Wrench::default(),
         };
         Ok(LiquidBody {
             mesh,
@@ -109,6 +146,7 @@ impl LiquidBody {
             mass,
             passes,
             element_free,
+            contact,
             work,
         })
     }
@@ -165,6 +203,17 @@ impl LiquidBody {
     /// M_s, m̂ and the mass.
     pub fn mass(&self) -> &GlobalMass {
         &self.mass
+    }
+
+    /// The penalty contact set, if any.
+    pub fn contact(&self) -> Option<&Contact> {
+        self.contact.as_ref()
+    }
+
+    /// Penetration report of the contact at free coordinates `q` (None without contact).
+    pub fn contact_summary(&self, q: &[f64]) -> Option<ContactSummary> {
+        let e = self.global_coordinates(q);
+        self.contact.as_ref().map(|c| c.summary(&self.mesh, &e))
     }
 
     /// The tank's motion the loads are computed for.
@@ -231,9 +280,10 @@ impl LiquidBody {
         }
     }
 
-    /// r −= Q_int, element by element.
+    /// r −= Q_int + Q_c, element by element.
     fn subtract_internal_forces(&mut self) -> Result<(), LiquidError> {
         let w = &mut self.work;
+        w.contact_wrench = Wrench::default();
         for el in 0..self.mesh.element_count() {
             self.mesh.gather(el, &w.e, &mut w.el_e);
             self.mesh.gather(el, &w.e_dot, &mut w.el_v);
@@ -246,6 +296,9 @@ impl LiquidBody {
                         point,
                         det,
                     })?;
+            }
+            if let Some(c) = &self.contact {
+                w.contact_wrench += c.add_element_force(el, &w.el_e, &w.el_v, &mut w.el_q);
             }
             w.el_q.neg_mut();
             self.mesh.scatter_add(el, &w.el_q, &mut w.r);
@@ -302,6 +355,10 @@ impl LiquidBody {
             element_tangent(&pass.coefficients, quad, &w.el_e, &w.el_v, &mut w.tangent)
                 .map_err(|(point, det)| LiquidError::InvertedElement { element: el, point, det })?;
         }
+        if let Some(c) = &self.contact {
+            let t = &mut w.tangent;
+            c.add_element_tangent(el, &w.el_e, &w.el_v, &mut t.stiffness, &mut t.damping);
+        }
         Ok(())
     }
 
@@ -323,11 +380,13 @@ impl LiquidBody {
         Ok(t)
     }
 
-    /// The liquid's wrench on the tank at `x` (see [`super::wrench`]).
+    /// The liquid's wrench on the tank at `x` (see [`super::wrench`]): the reaction of
+    /// the fixed coordinates plus that of the contact forces.
     pub fn wrench(&mut self, x: &Point) -> Result<LiquidWrench, LiquidError> {
         self.global_residual(x)?;
         let dofs = &self.dofs;
-        let on_liquid = generalized_wrench(&self.work.e, &self.work.r, |g| dofs.is_fixed(g));
+        let walls = generalized_wrench(&self.work.e, &self.work.r, |g| dofs.is_fixed(g));
+        let on_liquid = walls + self.work.contact_wrench;
         let tank = -on_liquid;
         let world = super::wrench::Wrench {
             force: self.motion.to_world(&tank.force),

@@ -8,6 +8,8 @@
 //!   [`internal_tangent`] their analytic tangent.
 //! - [`TankMotion`]: the tank's motion and the exact inertial loads it causes.
 //! - [`Dofs`], [`Wall`]: frictionless flat walls as fixed coordinates.
+//! - [`contact`]: fluid–tank penalty contact with friction at boundary-face points
+//!   (cylinder, ellipsoidal ends, box), with its exact tangent ([`Contact`]).
 //! - [`LiquidBody`]: all of it as a [`dynamics::System`] over the free coordinates,
 //!   with the wall reaction as the wrench on the tank ([`wrench`]).
 //! - [`settle`], [`settle_ramped`]: static equilibrium (hydrostatic, or under a
@@ -16,6 +18,7 @@
 
 mod assembly;
 mod body;
+pub mod contact;
 mod error;
 pub mod internal;
 pub mod internal_tangent;
@@ -30,6 +33,7 @@ pub mod wrench;
 
 pub use assembly::{BlockSink, Triplets};
 pub use body::LiquidBody;
+pub use contact::{Contact, ContactLaw, ContactParams, ContactSummary};
 pub use error::LiquidError;
 pub use mass::{GlobalMass, ScalarSparse};
 pub use mesh::{BoxMesh, Mesh, NODE_DOFS};

@@ -1,6 +1,6 @@
 //! The wrench between liquid and tank from generalized forces.
 //!
-//! A generalized force Q (per scalar index I a 3-vector Q_I, see [`super::mesh`]) does
+//! A generalized force Q (per scalar index I a 3-vector Q_I, see [`super::Mesh`]) does
 //! the virtual work Σ_I Q_I · δe_I. A rigid virtual translation δd moves the position
 //! slots by δd and leaves the slopes, so the resultant is F = Σ_{I position} Q_I; a
 //! virtual rotation δθ about the tank origin moves every slot, δe_I = δθ × e_I
@@ -11,8 +11,11 @@
 //! constraint reaction Q_wall = (M ë − Q)\[fixed\] (the residual rows of the fixed
 //! coordinates, which the reduced system drops); the liquid's wrench on the tank is
 //! minus its resultant and moment, in the tank frame, and A times that in the world
-//! (torque still about the tank origin, DESIGN.md). Penalty contact will hand its
-//! contact generalized force to the same function.
+//! (torque still about the tank origin, DESIGN.md). Penalty contact
+//! ([`super::contact`]) adds its point forces directly: Σ F_p and Σ r_p × F_p, which is
+//! what this function returns for Q_c = Σ S_pᵀ F_p (r_p = Σ s_I e_I and the position
+//! functions sum to one). Walls and contact may act together: the fixed rows of the
+//! residual already hold −Q_c, so the two parts add without double counting.
 
 use nalgebra::Vector3;
 
@@ -27,6 +30,19 @@ impl std::ops::Neg for Wrench {
     type Output = Wrench;
     fn neg(self) -> Wrench {
         Wrench { force: -self.force, torque: -self.torque }
+    }
+}
+
+impl std::ops::Add for Wrench {
+    type Output = Wrench;
+    fn add(self, other: Wrench) -> Wrench {
+        Wrench { force: self.force + other.force, torque: self.torque + other.torque }
+    }
+}
+
+impl std::ops::AddAssign for Wrench {
+    fn add_assign(&mut self, other: Wrench) {
+        *self = *self + other;
     }
 }
 
