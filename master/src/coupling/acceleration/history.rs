@@ -61,10 +61,14 @@ impl QnHistory {
             return;
         }
         i -= self.current.len();
-        for window in self.past.iter_mut() {
+        for (k, window) in self.past.iter_mut().enumerate() {
             if i < window.len() {
                 let n = window.len();
                 window.remove(n - 1 - i);
+                if window.is_empty() {
+                    // An empty past window would break `truncate`'s oldest-first drop.
+                    self.past.remove(k);
+                }
                 return;
             }
             i -= window.len();
@@ -78,7 +82,9 @@ impl QnHistory {
     pub fn truncate(&mut self, max: usize, max_current: usize) {
         while self.len() > max {
             let Some(window) = self.past.back_mut() else { break };
-            window.remove(0);
+            if !window.is_empty() {
+                window.remove(0);
+            }
             if window.is_empty() {
                 self.past.pop_back();
             }
@@ -120,5 +126,27 @@ mod tests {
         h.end_window();
         h.end_window(); // only one past window is kept
         assert_eq!(h.len(), 1);
+    }
+
+    /// Regression: the truck lane change with the rigid liquid (IQN-ILS, 8 reused
+    /// windows) panicked in `truncate` after the filter had removed every column of a
+    /// past window, leaving it empty at the back.
+    #[test]
+    fn truncate_after_a_past_window_was_filtered_empty() {
+        let mut h = QnHistory::new(3);
+        for window in 0..3 {
+            for k in 0..2 {
+                h.push(&[(window + k) as f64], &[k as f64]);
+            }
+            h.end_window();
+        }
+        assert_eq!(h.len(), 3);
+        // The oldest window's only column (the last of `columns`) is filtered out.
+        h.remove(2);
+        h.push(&[0.0], &[0.0]);
+        h.push(&[1.0], &[2.0]);
+        h.truncate(1, 1);
+        assert_eq!(h.len(), 1);
+        assert_eq!(h.columns().map(|c| c.w[0]).collect::<Vec<_>>(), [2.0]);
     }
 }
