@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="tankslosh.fluid" guid="{25711977-052a-68de-0c54-da8f0b7cd22f}" description="Liquid cargo in a vehicle tank: takes the tank&apos;s motion, returns the wrench of the liquid on the tank" author="tankslosh" version="0.1.0" generationTool="tankslosh fmi2 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="tankslosh.fluid" guid="{4d1dc0d7-100f-2a89-7fb8-87732bcb5fa3}" description="Liquid cargo in a vehicle tank: takes the tank&apos;s motion, returns the wrench of the liquid on the tank" author="tankslosh" version="0.1.0" generationTool="tankslosh fmi2 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="fluid" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="2" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -198,27 +198,27 @@
     </ScalarVariable>
     <!-- 32 -->
     <ScalarVariable name="wrench.f[1]" valueReference="29" description="Force of the liquid on the tank (world frame), x component" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+      <Real unit="N" nominal="10000.0"/>
     </ScalarVariable>
     <!-- 33 -->
     <ScalarVariable name="wrench.f[2]" valueReference="30" description="Force of the liquid on the tank (world frame), y component" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+      <Real unit="N" nominal="10000.0"/>
     </ScalarVariable>
     <!-- 34 -->
     <ScalarVariable name="wrench.f[3]" valueReference="31" description="Force of the liquid on the tank (world frame), z component" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N"/>
+      <Real unit="N" nominal="10000.0"/>
     </ScalarVariable>
     <!-- 35 -->
     <ScalarVariable name="wrench.t[1]" valueReference="32" description="Torque of the liquid on the tank about its origin (world frame), x component" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
+      <Real unit="N.m" nominal="10000.0"/>
     </ScalarVariable>
     <!-- 36 -->
     <ScalarVariable name="wrench.t[2]" valueReference="33" description="Torque of the liquid on the tank about its origin (world frame), y component" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
+      <Real unit="N.m" nominal="10000.0"/>
     </ScalarVariable>
     <!-- 37 -->
     <ScalarVariable name="wrench.t[3]" valueReference="34" description="Torque of the liquid on the tank about its origin (world frame), z component" causality="output" variability="continuous" initial="calculated">
-      <Real unit="N.m"/>
+      <Real unit="N.m" nominal="10000.0"/>
     </ScalarVariable>
     <!-- 38 -->
     <ScalarVariable name="liquid.com[1]" valueReference="35" description="Centre of mass of the liquid (tank frame), x component" causality="output" variability="continuous" initial="calculated">

@@ -160,9 +160,16 @@ fn inputs() -> Vec<Var> {
     v
 }
 
+/// Nominal magnitude of the wrench outputs [N, N·m]: the scale of a tank-truck load
+/// (the half-full truck tank weighs 5.4e4 N), against which a master measures the
+/// convergence of a wrench component that is near zero (a lateral force, a torque
+/// on a level road) instead of against 1.
+const WRENCH_NOMINAL: f64 = 1e4;
+
 fn outputs() -> Vec<Var> {
     let on_motion = |name, description, unit| {
         Var::output(name, description, unit, Depends::On(WRENCH_DEPENDENCIES.to_vec()))
+            .nominal(WRENCH_NOMINAL)
     };
     let mut v =
         Var::vector("wrench.f", "Force of the liquid on the tank (world frame)", |n, d, _| {

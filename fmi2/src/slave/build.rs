@@ -27,7 +27,7 @@ fn real(
         description,
         causality,
         variability,
-        ty: VarType::Real { unit, start, min: None, max: None },
+        ty: VarType::Real { unit, start, min: None, max: None, nominal: None },
         depends,
     }
 }
@@ -118,6 +118,15 @@ impl Var {
     pub fn range(mut self, min: Option<f64>, max: Option<f64>) -> Var {
         if let VarType::Real { min: lo, max: hi, .. } = &mut self.ty {
             (*lo, *hi) = (min, max);
+        }
+        self
+    }
+
+    /// The same variable with a declared nominal magnitude (Real only): the scale a
+    /// master measures its convergence against when the value itself is near zero.
+    pub fn nominal(mut self, value: f64) -> Var {
+        if let VarType::Real { nominal, .. } = &mut self.ty {
+            *nominal = Some(value);
         }
         self
     }

@@ -16,6 +16,8 @@ pub enum VarType {
         start: f64,
         min: Option<f64>,
         max: Option<f64>,
+        /// Nominal magnitude (the scale a tool measures errors against), if declared.
+        nominal: Option<f64>,
     },
     Integer {
         start: i32,
@@ -182,13 +184,13 @@ impl VariableTable {
         let v = &e.var;
         let start = v.has_start();
         let kind = match &v.ty {
-            VarType::Real { unit, start: s, min, max } => VariableType::Real {
+            VarType::Real { unit, start: s, min, max, nominal } => VariableType::Real {
                 declared_type: None,
                 unit: (!unit.is_empty()).then(|| unit.to_string()),
                 start: start.then_some(*s),
                 min: *min,
                 max: *max,
-                nominal: None,
+                nominal: *nominal,
                 derivative: None,
             },
             VarType::Integer { start: s, min, max } => {
@@ -370,7 +372,7 @@ mod tests {
             } else {
                 Variability::Continuous
             },
-            ty: VarType::Real { unit: "", start: 0.0, min: None, max: None },
+            ty: VarType::Real { unit: "", start: 0.0, min: None, max: None, nominal: None },
             depends: Depends::Nothing,
         }
     }
@@ -405,13 +407,13 @@ mod tests {
     #[test]
     fn units_follow_from_the_variables_and_unknown_ones_are_refused() {
         let mut speed = real("v", Causality::Input);
-        speed.ty = VarType::Real { unit: "m/s", start: 0.0, min: None, max: None };
+        speed.ty = VarType::Real { unit: "m/s", start: 0.0, min: None, max: None, nominal: None };
         let mut again = real("w", Causality::Output);
         again.ty = speed.ty.clone();
         let t = VariableTable::new(vec![speed, again, real("plain", Causality::Input)]).unwrap();
         assert_eq!(t.units(), vec![Unit::si("m/s").unwrap()]);
         let mut odd = real("x", Causality::Input);
-        odd.ty = VarType::Real { unit: "furlong", start: 0.0, min: None, max: None };
+        odd.ty = VarType::Real { unit: "furlong", start: 0.0, min: None, max: None, nominal: None };
         assert!(VariableTable::new(vec![odd]).unwrap_err().contains("furlong"));
     }
 

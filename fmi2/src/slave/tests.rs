@@ -24,7 +24,7 @@ fn real(name: &'static str, causality: Causality, variability: Variability, star
         description: "",
         causality,
         variability,
-        ty: VarType::Real { unit: "", start, min: Some(-10.0), max: Some(10.0) },
+        ty: VarType::Real { unit: "", start, min: Some(-10.0), max: Some(10.0), nominal: None },
         depends: if causality == Causality::Output {
             Depends::On(vec!["u"])
         } else {
