@@ -15,6 +15,8 @@
 //! - [`settle`], [`settle_ramped`]: static equilibrium (hydrostatic, or under a
 //!   steady acceleration reached by load steps).
 //! - [`observe`]: volume, smallest det J, centre of mass, kinetic energy.
+//! - [`TankMesh`]: curved meshes of the liquid in a partly filled cylinder or
+//!   ellipsoidal-headed tank (the thesis truck and rail-car meshes).
 
 mod assembly;
 mod body;
@@ -28,6 +30,7 @@ mod motion;
 pub mod observe;
 mod params;
 mod statics;
+mod tank_mesh;
 mod walls;
 pub mod wrench;
 
@@ -41,5 +44,6 @@ pub use motion::{FrameLoads, TankMotion, STANDARD_GRAVITY};
 pub use observe::Observation;
 pub use params::LiquidParams;
 pub use statics::{settle, settle_ramped, SettleParams, SettleReport};
+pub use tank_mesh::{reference_quality, ReferenceQuality, Surface, TankFace, TankMesh, CHECK_ORDER};
 pub use walls::{Dofs, Wall, FIXED};
 pub use wrench::{LiquidWrench, Wrench};
