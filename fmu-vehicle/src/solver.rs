@@ -44,7 +44,11 @@ impl Solver {
             // Bitwise replay of restored FMU states (see the module comment). The
             // price is one factorization per sub-step, negligible for a vehicle.
             reuse_jacobian: false,
-            newton: NewtonParams::default(),
+            // Absolute, not relative, on the coordinates: a vehicle's position grows
+            // along the road (170 m after 7 s), and rtol |q| would let Newton stop with
+            // accelerations off by Δq/(βh²) ~ 1e-2 m/s² — noise a strongly coupled master
+            // cannot iterate below. 1e-10 m puts them within ~1e-5 m/s².
+            newton: NewtonParams { rtol: 1e-12, atol: 1e-10, ..NewtonParams::default() },
             ..Params::default()
         };
         params.validate()?;

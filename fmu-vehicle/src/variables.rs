@@ -194,6 +194,14 @@ fn truck_parameters() -> Vec<Var> {
             .range(non_negative, None),
         );
     }
+    for (i, axis) in ["x", "y", "z"].into_iter().enumerate() {
+        v.push(Var::parameter(
+            leak(format!("payload.offset[{}]", i + 1)),
+            leak(format!("Centre of mass of the payload from the tank origin, tank frame, {axis} (default: the half-full truck tank's liquid centroid, 4R/(3 pi) = 0.352 m below the axis)")),
+            "m",
+            p.fluid.pos[i] - p.tank.pos[i],
+        ));
+    }
     for (i, axis) in ["x (forward)", "y (left)", "z (up)"].into_iter().enumerate() {
         v.push(Var::parameter(
             leak(format!("tank.position[{}]", i + 1)),

@@ -110,6 +110,7 @@ fn truck_params(values: &Values) -> Result<TruckParams, ModelError> {
     let mass = r(p.payload_mass);
     let inertia = Vector3::from(p.payload_inertia.map(r));
     let position = Vector3::from(p.tank_position.map(r));
+    let offset = Vector3::from(p.payload_offset.map(r));
     if !(mass >= 0.0 && mass.is_finite()) {
         return Err(invalid(format!("payload.mass = {mass} kg must be finite and >= 0")));
     }
@@ -131,17 +132,35 @@ fn truck_params(values: &Values) -> Result<TruckParams, ModelError> {
     params.payload = mass > 0.0;
     params.fluid.mass = mass;
     params.fluid.inertia = inertia;
-    params.fluid.pos = position;
+    if !offset.iter().all(|x| x.is_finite()) {
+        return Err(invalid(format!("payload.offset = {offset:?} m must be finite")));
+    }
+    params.fluid.pos = position + offset;
     params.tank.pos = position;
     Ok(params)
 }
 
 impl TruckRun {
     /// From the parameters: the truck in its reference pose (the hand-calculated
-    /// equilibrium), moving at the initial speed with every wheel rolling freely.
+    /// equilibrium, under the payload and the initial wrench's vertical force: the
+    /// weight of a coupled liquid), moving at the initial speed with every wheel
+    /// rolling freely.
     pub(super) fn from(values: &Values) -> Result<TruckRun, ModelError> {
+        let zero = InputDerivatives::zero(values.real.len());
+        let static_load = -Self::wrench_at(values, &zero, 0.0)[2];
+        Self::with_static_load(values, static_load)
+    }
+
+    /// As [`TruckRun::from`], the reference pose under the vertical load `static_load`
+    /// \[N, down\] at the tank origin (the load the pose was built for travels with an FMU
+    /// state: it sets the spring preloads).
+    fn with_static_load(values: &Values, static_load: f64) -> Result<TruckRun, ModelError> {
         let p = ports();
-        let params = truck_params(values)?;
+        let mut params = truck_params(values)?;
+        if !static_load.is_finite() {
+            return Err(invalid(format!("wrench.f[3] = {} N must be finite", -static_load)));
+        }
+        params.static_load = static_load;
         let maneuver = maneuver(values, params.wheelbase)?;
         let solver = Solver::new(values.real[p.step as usize], values.real[p.rho_inf as usize])
             .map_err(|e| invalid(format!("solver.step, solver.rho_inf: {e}")))?;
@@ -397,6 +416,7 @@ impl TruckRun {
     }
 
     pub(super) fn write_state(&self, w: &mut StateWriter) {
+        w.f64(self.params.static_load);
         match self.origin {
             None => w.u8(0),
             Some(t) => {
@@ -409,8 +429,9 @@ impl TruckRun {
 
     /// The run of `values`' parameters at the saved state.
     pub(super) fn read_state(r: &mut StateReader, values: &Values) -> Result<TruckRun, StateError> {
-        let mut run =
-            TruckRun::from(values).map_err(|e| StateError::Invalid(format!("parameters: {e}")))?;
+        let static_load = r.f64()?;
+        let mut run = TruckRun::with_static_load(values, static_load)
+            .map_err(|e| StateError::Invalid(format!("parameters: {e}")))?;
         run.origin = match r.u8()? {
             0 => None,
             1 => Some(r.f64()?),

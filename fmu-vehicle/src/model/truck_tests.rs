@@ -181,3 +181,37 @@ fn bad_maneuver_parameters_are_named() {
     let mut out = [f64::NAN];
     assert!(f.i.directional_derivative(&d, &mut out).is_err());
 }
+
+/// A liquid carried by another FMU: its weight, the initial wrench, sets the
+/// reference pose, so the truck starts in equilibrium under it (tires carrying truck
+/// and liquid, the tank at rest in acceleration) instead of dropping onto its springs.
+#[test]
+fn initial_wrench_weight_is_the_equilibrium() {
+    let liquid = 5464.7 * crate::truck::STANDARD_GRAVITY;
+    let mut f = truck(
+        crate::variables::MANEUVER_STRAIGHT,
+        &[("payload.mass", 0.0), ("solver.step", 5e-3)],
+        &[("wrench.f[3]", -liquid)],
+    );
+    let mut p = TruckParams::default();
+    p.payload = false;
+    let weight = p.total_mass() * crate::truck::STANDARD_GRAVITY + liquid;
+    let tires: f64 = f.get(&names("tire.normal", 10)).iter().sum();
+    let a = Vector3::from_column_slice(&f.get(&names("tank.a", 3))).norm();
+    f.step(0.05);
+    let later = Vector3::from_column_slice(&f.get(&names("tank.a", 3))).norm();
+    // The same truck with its own payload: the start-up of the driven, rolling truck
+    // (rolling resistance against the driver) moves it as much.
+    let mut g = truck(crate::variables::MANEUVER_STRAIGHT, &[("solver.step", 5e-3)], &[]);
+    g.step(0.05);
+    let welded = Vector3::from_column_slice(&g.get(&names("tank.a", 3))).norm();
+    println!(
+        "initial wrench as static load: Σ F_z / weight − 1 = {:.1e}, |a| {a:.1e}, after 50 ms \
+         {later:.1e} m/s² (welded payload: {welded:.1e})",
+        tires / weight - 1.0
+    );
+    assert!((tires / weight - 1.0).abs() < 1e-12);
+    assert!(a < 1e-12, "{a}");
+    // Dropped onto its springs the truck would start at about g m_l / m_s = 3.5 m/s².
+    assert!(later < welded, "{later} vs {welded}");
+}

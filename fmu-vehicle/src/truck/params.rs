@@ -8,6 +8,10 @@ use super::steering::SteeringGeometry;
 use crate::tire::TireParams;
 use nalgebra::{Matrix3, Vector3};
 
+/// Depth of a half-full horizontal cylinder's liquid centroid below its axis, 4R/(3π)
+/// \[m\], for the truck tank's R = 0.83 m.
+pub const HALF_FULL_CENTROID: f64 = 4.0 * 0.83 / (3.0 * std::f64::consts::PI);
+
 /// Gravity g [m/s²] of [`dynamics::multibody::Multibody::default`].
 pub const STANDARD_GRAVITY: f64 = 9.81;
 
@@ -90,11 +94,19 @@ pub struct TruckParams {
     pub tank: Point,
     /// Frame rails. *Chosen* centre x = −2.4 m (rails from +1.2 m to −6.0 m), z = 0.95 m.
     pub frame: Point,
-    /// Rigid-fluid payload (Table 2.1 "Rigid Fluid") at the tank centre, welded to the
-    /// sprung mass when `payload` is on.
+    /// Rigid-fluid payload (Table 2.1 "Rigid Fluid"), welded to the sprung mass when
+    /// `payload` is on. *Chosen* position: the half-full tank's liquid centroid,
+    /// 4R/(3π) = 0.352 m below the tank axis (R = 0.83 m, the tank of
+    /// `fluid::tank::TankShape::truck`), so that the welded payload and a rigid liquid
+    /// FMU in the same tank load the truck alike.
     pub fluid: Point,
     /// Include the rigid-fluid payload.
     pub payload: bool,
+    /// Extra vertical load W \[N, downward positive\] on the sprung mass at the tank
+    /// origin (`tank.pos`) for the reference pose only: the weight of a liquid that
+    /// another model carries (a liquid FMU's initial wrench), so that the truck starts
+    /// in equilibrium under it. It adds no mass; the load itself is applied as a force.
+    pub static_load: f64,
     /// Front axle beam (Table 2.1), centre at the front wheel-centre height.
     pub front_axle: Point,
     /// Steering knuckle with its tie-rod arm (Table 2.1; one body, as in the thesis),
@@ -131,8 +143,13 @@ impl Default for TruckParams {
             cab: Point::new(6804.0, [3685.0, 5265.0, 6425.0], [-1.0, 0.0, 1.3]),
             tank: Point::new(1301.0, [567.0, 2324.0, 2299.0], [-4.0, 0.0, 2.0]),
             frame: Point::new(1579.0, [151.0, 3340.0, 3340.0], [-2.4, 0.0, 0.95]),
-            fluid: Point::new(5464.0, [1204.0, 11877.0, 12555.0], [-4.0, 0.0, 2.0]),
+            fluid: Point::new(
+                5464.0,
+                [1204.0, 11877.0, 12555.0],
+                [-4.0, 0.0, 2.0 - HALF_FULL_CENTROID],
+            ),
             payload: true,
+            static_load: 0.0,
             front_axle: Point::new(313.0, [797.0, 85.1, 797.0], [0.0, 0.0, 0.0]),
             knuckle: Point::new(86.8, [3.63, 3.43, 5.41], [0.0, 0.0, 0.0]),
             tie_rod: Point::new(25.0, [5.75, 0.0077, 5.75], [0.0, 0.0, 0.0]),
@@ -183,14 +200,16 @@ impl TruckParams {
     /// "initially compressed" rear springs do).
     pub fn sprung_axle_loads(&self) -> [f64; 3] {
         let (m, g, _) = composite(&self.sprung_parts());
-        let w = m * STANDARD_GRAVITY;
-        let front = w * (g.x + self.wheelbase) / self.wheelbase;
+        let (weight, load) = (m * STANDARD_GRAVITY, self.static_load);
+        let w = weight + load;
+        let moment = weight * (g.x + self.wheelbase) + load * (self.tank.pos.x + self.wheelbase);
+        let front = moment / self.wheelbase;
         let rear = 0.5 * (w - front);
         [front, rear, rear]
     }
 
     /// Hand calculation of the static axle loads \[N\] (sum of that axle's tire normal
-    /// forces): sprung share plus the axle's unsprung weight.
+    /// forces): sprung share (with the `static_load`) plus the axle's unsprung weight.
     pub fn axle_loads(&self) -> [f64; 3] {
         let s = self.sprung_axle_loads();
         let u = self.unsprung_mass();
