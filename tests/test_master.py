@@ -95,3 +95,32 @@ def test_a_diverging_scene_stops_cleanly(master, tmp_path):
     assert "run STOPPED at t = 0 s" in done.stdout
     r = read_csv(str(csv))
     assert len(np.atleast_1d(r)) == 1
+
+
+def test_truck_with_the_rigid_liquid_fmu_is_the_truck_with_the_welded_payload(master, tmp_path):
+    """scenes/truck_lane_change_rigid_fluid.toml: the truck (vehicle.fmu, no payload) and
+    the half-full tank as a rigid liquid (fluid.fmu), strongly coupled (interface Newton
+    on finite-difference re-steps), against vehicle.fmu alone with the same liquid
+    welded to the tank (fluid.fmu's mass, inertia and centre of mass as the payload):
+    one multibody model of the same system, i.e. the monolithic answer. The tire normal
+    forces agree to 2e-4 of their peak (the 10 ms macro step's input ramp)."""
+    csv = tmp_path / "coupled.csv"
+    done = run(master, ROOT / "scenes" / "truck_lane_change_rigid_fluid.toml", csv)
+    assert done.returncode == 0, done.stderr
+    iterations = float(done.stdout.split("iterations/step   mean ")[1].split(",")[0])
+    assert "non-convergence   0" in done.stdout and iterations <= 2.6, done.stdout
+    coupled = read_csv(str(csv))
+    liquid = {"payload.mass": 5464.714027121471, "payload.offset[3]": -0.3522629407100615,
+              "payload.inertia[1]": 1204.2088673733847, "payload.inertia[2]": 11876.704283774503,
+              "payload.inertia[3]": 12554.816163043108}  # fluid.fmu's liquid.* at fill 0.5
+    tires = [f"tire.normal[{k}]" for k in (1, 2, 3, 6)]
+    welded = fmpy.simulate_fmu(
+        str(FMUS / "vehicle.fmu"), stop_time=7.0, output_interval=0.01, output=tires,
+        start_values=dict(liquid, vehicle=2, maneuver=3, **{"solver.step": 5e-3}),
+    )
+    assert len(coupled) == len(welded) == 701
+    worst = max(np.abs(coupled[f"vehicle.{n}"] - welded[n]).max() / np.abs(welded[n]).max()
+                for n in tires)
+    print(f"truck + rigid liquid FMU vs welded payload: max |dF_z| / peak = {worst:.1e}, "
+          f"{iterations} iterations per macro step")
+    assert worst < 2e-4, worst
