@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="tankslosh.fluid" guid="{4d1dc0d7-100f-2a89-7fb8-87732bcb5fa3}" description="Liquid cargo in a vehicle tank: takes the tank&apos;s motion, returns the wrench of the liquid on the tank" author="tankslosh" version="0.1.0" generationTool="tankslosh fmi2 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="tankslosh.fluid" guid="{85b69025-9183-901e-7a8f-e523f0209b37}" description="Liquid cargo in a vehicle tank: takes the tank&apos;s motion, returns the wrench of the liquid on the tank" author="tankslosh" version="0.1.0" generationTool="tankslosh fmi2 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="fluid" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="2" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -293,15 +293,23 @@
       <Real unit="Pa.s" min="0.0" start="0.001"/>
     </ScalarVariable>
     <!-- 56 -->
-    <ScalarVariable name="liquid.volume_error" valueReference="50" description="Relative volume error v/V0 - 1 of the liquid (0 for rigid)" causality="output" variability="continuous" initial="calculated">
-      <Real/>
+    <ScalarVariable name="contact.stiffness" valueReference="50" description="ancf, curved tanks: penalty stiffness K of the wall traction K d^1.5, in Pa/m^1.5 (0.4 mm under the half-full truck tank&apos;s 8 kPa)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.0" start="1000000000.0"/>
     </ScalarVariable>
     <!-- 57 -->
-    <ScalarVariable name="liquid.min_det_j" valueReference="51" description="Smallest element Jacobian determinant det J at the penalty points (1 for rigid)" causality="output" variability="continuous" initial="calculated">
-      <Real/>
+    <ScalarVariable name="contact.friction" valueReference="51" description="ancf, curved tanks: Coulomb friction coefficient between liquid and wall (thesis Sec. 3.3.1: 0.5)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.0" start="0.5"/>
     </ScalarVariable>
     <!-- 58 -->
-    <ScalarVariable name="liquid.kinetic_energy" valueReference="52" description="Kinetic energy of the liquid relative to the tank frame (0 for rigid)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="liquid.volume_error" valueReference="52" description="Relative volume error v/V0 - 1 of the liquid (0 for rigid)" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- 59 -->
+    <ScalarVariable name="liquid.min_det_j" valueReference="53" description="Smallest element Jacobian determinant det J at the penalty points (1 for rigid)" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- 60 -->
+    <ScalarVariable name="liquid.kinetic_energy" valueReference="54" description="Kinetic energy of the liquid relative to the tank frame (0 for rigid)" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
   </ModelVariables>
@@ -316,20 +324,20 @@
       <Unknown index="38" dependencies=""/>
       <Unknown index="39" dependencies=""/>
       <Unknown index="40" dependencies=""/>
-      <Unknown index="56" dependencies=""/>
-      <Unknown index="57" dependencies=""/>
       <Unknown index="58" dependencies=""/>
+      <Unknown index="59" dependencies=""/>
+      <Unknown index="60" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="32" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55"/>
-      <Unknown index="33" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55"/>
-      <Unknown index="34" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55"/>
-      <Unknown index="35" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55"/>
-      <Unknown index="36" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55"/>
-      <Unknown index="37" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55"/>
-      <Unknown index="38" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 50 51 52 53 54 55"/>
-      <Unknown index="39" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 50 51 52 53 54 55"/>
-      <Unknown index="40" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 50 51 52 53 54 55"/>
+      <Unknown index="32" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57"/>
+      <Unknown index="33" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57"/>
+      <Unknown index="34" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57"/>
+      <Unknown index="35" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57"/>
+      <Unknown index="36" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57"/>
+      <Unknown index="37" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57"/>
+      <Unknown index="38" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 50 51 52 53 54 55 56 57"/>
+      <Unknown index="39" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 50 51 52 53 54 55 56 57"/>
+      <Unknown index="40" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 50 51 52 53 54 55 56 57"/>
       <Unknown index="41" dependencies="2 3 4 5 6 7"/>
       <Unknown index="42" dependencies="2 3 4 5 6 7 8 9"/>
       <Unknown index="43" dependencies="2 3 4 5 6 7 8 9"/>
@@ -339,9 +347,9 @@
       <Unknown index="47" dependencies="2 3 4 5 6 7 8 9"/>
       <Unknown index="48" dependencies="2 3 4 5 6 7 8 9"/>
       <Unknown index="49" dependencies="2 3 4 5 6 7 8 9"/>
-      <Unknown index="56" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 50 51 52 53 54 55"/>
-      <Unknown index="57" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 50 51 52 53 54 55"/>
-      <Unknown index="58" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 50 51 52 53 54 55"/>
+      <Unknown index="58" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 50 51 52 53 54 55 56 57"/>
+      <Unknown index="59" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 50 51 52 53 54 55 56 57"/>
+      <Unknown index="60" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 50 51 52 53 54 55 56 57"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -225,7 +225,7 @@ BAD_PARAMETERS = {
     "shape 7": ({"tank.shape": 7}, "fmi2SetInteger", "'tank.shape' = 7 is not one of its allowed values"),
     "shape 0": ({"tank.shape": 0}, "fmi2SetInteger", "'tank.shape' = 0 is not one of its allowed values"),
     "fidelity 3": ({"fidelity": 3}, "fmi2SetInteger", "'fidelity' = 3 is not one of its allowed values"),
-    "ancf on a cylinder": ({"fidelity": 2}, "fmi2ExitInitializationMode", "ancf needs tank.shape = box until curved-tank contact lands"),
+    "ancf cylinder, 1 element across": ({"fidelity": 2, "mesh.n[2]": 1}, "fmi2ExitInitializationMode", "counts [4, 1, 2] below (1, 2, 1)"),
 }
 
 

@@ -1,5 +1,8 @@
-//! fluid.fmu's `fidelity = ancf`: the ANCF liquid of [`crate::liquid`] in a box tank,
-//! advanced by the shared generalized-alpha integrator between communication points.
+//! fluid.fmu's `fidelity = ancf`: the ANCF liquid of [`crate::liquid`], advanced by the
+//! shared generalized-alpha integrator between communication points. In a box tank the
+//! walls are imposed exactly (fixed coordinates); in a cylinder with flat or
+//! ellipsoidal ends the mesh conforms to the tank at the fill level ([`TankMesh`]) and
+//! penalty contact with friction holds it ([`Contact`]).
 //!
 //! What the FMU keeps of it: the [`LiquidBody`] (mesh, walls, parameters and scratch,
 //! rebuilt from the parameters after a state restore), the integrator [`State`] (the
@@ -12,9 +15,10 @@
 use dynamics::{Error, GeneralizedAlpha, NewtonParams, Params, State};
 
 use crate::liquid::{
-    settle, settle_ramped, BoxMesh, LiquidBody, LiquidParams, Observation, SettleParams,
-    TankMotion, Wrench,
+    settle, settle_ramped, BoxMesh, Contact, ContactParams, Dofs, LiquidBody, LiquidParams,
+    Observation, SettleParams, TankMesh, TankMotion, Wrench,
 };
+use crate::tank::TankShape;
 
 /// Spectral radius at infinity ρ∞ of the integrator: 0.8 damps the penalty's acoustic
 /// modes (≈ 1e3 rad/s at k = 1e8 Pa, far above the sloshing band) by 0.8 a step while
@@ -25,17 +29,26 @@ pub const RHO_INF: f64 = 0.8;
 /// 0.01 g a step for 0.3 g (the basin the statics module measured).
 const RAMP_INCREMENTS: usize = 30;
 
-/// How the ANCF liquid is built: the box, the fill depth, the mesh and the solver.
+/// Starting shift ε of the hydrostatic settle of a contact-held liquid \[1/s²\]: at
+/// the stress-free start the contact law K δ^1.5 has no stiffness, so the first steps
+/// are a pseudo-time march of Δ ≈ g/ε = 1 mm against gravity until the wetted wall
+/// pushes back (the truck tank: 11 iterations, 0.43 mm penetration). The default 1
+/// of a box with exact walls would throw the whole liquid metres out of the tank.
+const CONTACT_SETTLE_SHIFT: f64 = 1e4;
+
+/// How the ANCF liquid is built: the tank, the fill, the mesh and the solver.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct AncfSetup {
-    /// Box tank length, width, height (x, y, z) \[m\].
-    pub tank: [f64; 3],
-    /// Liquid depth at rest \[m\].
-    pub depth: f64,
+    /// The tank (box: walls exact; otherwise penalty contact).
+    pub shape: TankShape,
+    /// Liquid depth over tank height at rest.
+    pub fill: f64,
     /// Elements along x, y, z.
     pub counts: [usize; 3],
     /// Material and quadrature parameters.
     pub params: LiquidParams,
+    /// Fluid-tank contact (curved tanks).
+    pub contact: ContactParams,
     /// Nominal internal step \[s\].
     pub step: f64,
 }
@@ -58,9 +71,27 @@ impl AncfSetup {
     }
 
     fn body(&self) -> Result<LiquidBody, String> {
-        let [l, w, h] = self.tank;
-        let block = BoxMesh::in_box_tank(l, w, h, self.depth, self.counts);
-        LiquidBody::box_tank(&block, self.params).map_err(|e| format!("ancf liquid: {e}"))
+        let fail = |e: crate::liquid::LiquidError| format!("ancf liquid: {e}");
+        if let TankShape::Box { length, width, height } = self.shape {
+            let block =
+                BoxMesh::in_box_tank(length, width, height, self.fill * height, self.counts);
+            return LiquidBody::box_tank(&block, self.params).map_err(fail);
+        }
+        let mesh = TankMesh::new(self.shape, self.fill, self.counts)
+            .map_err(fail)?
+            .build()
+            .map_err(fail)?;
+        let contact = Contact::new(&mesh, self.shape, self.contact).map_err(fail)?;
+        let dofs = Dofs::from_mask(&vec![false; mesh.coordinate_count()]);
+        LiquidBody::with_contact(mesh, dofs, self.params, contact).map_err(fail)
+    }
+
+    /// The hydrostatic settle's parameters (see [`CONTACT_SETTLE_SHIFT`]).
+    fn settle_params(&self) -> SettleParams {
+        match self.shape {
+            TankShape::Box { .. } => SettleParams::default(),
+            _ => SettleParams { initial_shift: CONTACT_SETTLE_SHIFT, ..SettleParams::default() },
+        }
     }
 }
 
@@ -114,7 +145,7 @@ impl AncfLiquid {
         let rest = TankMotion { gravity: motion.gravity, ..TankMotion::default() };
         body.set_motion(rest);
         let mut q = body.reference_coordinates();
-        let settle_params = SettleParams::default();
+        let settle_params = setup.settle_params();
         settle(&mut body, &mut q, &settle_params)
             .map_err(|e| format!("ancf: hydrostatic settle failed: {e}"))?;
         if motion != rest {
@@ -123,7 +154,8 @@ impl AncfLiquid {
             // 1.1e-6 N after 200 iterations against 4.9e-7 N), while 1e-7 of the weight
             // is far below what any output shows; initialize() then makes the
             // accelerations consistent with the small residual left.
-            let ramp_params = SettleParams { tolerance: 1e-7, max_iterations: 40, ..settle_params };
+            let ramp_params =
+                SettleParams { tolerance: 1e-7, max_iterations: 40, ..SettleParams::default() };
             settle_ramped(&mut body, &mut q, &motion, RAMP_INCREMENTS, &ramp_params)
                 .map_err(|e| format!("ancf: settle under the initial tank motion failed: {e}"))?;
         }

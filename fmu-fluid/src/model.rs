@@ -15,15 +15,12 @@ use nalgebra::{Quaternion, UnitQuaternion, Vector3};
 use num_dual::Dual2_64;
 
 use crate::ancf_fidelity::{AdvanceError, AncfLiquid, AncfSetup};
-use crate::liquid::{self, LiquidParams};
+use crate::liquid::{self, ContactParams, LiquidParams};
 use crate::rigid::{wrench, TankMotion, Wrench};
 use crate::tank::{MassProperties, TankShape};
 use crate::variables::{
     self, FIDELITY_ANCF, FIDELITY_RIGID, SHAPE_BOX, SHAPE_CYLINDER, SHAPE_ELLIPSOIDAL,
 };
-
-/// The message of fmi2Error for `fidelity = ancf` with another tank than a box.
-pub const ANCF_NEEDS_BOX: &str = "ancf needs tank.shape = box until curved-tank contact lands";
 
 /// Why directional and output derivatives are refused for ancf.
 const ANCF_NO_DERIVATIVES: &str = "fidelity = ancf provides no directional or output derivatives: \
@@ -37,6 +34,8 @@ struct Ports {
     solver_step: u32,
     bulk_modulus: u32,
     viscosity: u32,
+    contact_stiffness: u32,
+    contact_friction: u32,
     volume_error: u32,
     min_det_j: u32,
     kinetic_energy: u32,
@@ -80,6 +79,8 @@ fn ports() -> &'static Ports {
             solver_step: t.real_vr("solver.step"),
             bulk_modulus: t.real_vr("liquid.bulk_modulus"),
             viscosity: t.real_vr("liquid.viscosity"),
+            contact_stiffness: t.real_vr("contact.stiffness"),
+            contact_friction: t.real_vr("contact.friction"),
             volume_error: t.real_vr("liquid.volume_error"),
             min_det_j: t.real_vr("liquid.min_det_j"),
             kinetic_energy: t.real_vr("liquid.kinetic_energy"),
@@ -117,13 +118,10 @@ struct Configuration {
     ancf: Option<AncfSetup>,
 }
 
-/// The ancf setup from the parameters; `shape` must be a box.
+/// The ancf setup from the parameters.
 fn ancf_setup(values: &Values, shape: &TankShape, fill: f64) -> Result<AncfSetup, ModelError> {
     let p = ports();
     let r = |vr: u32| values.real[vr as usize];
-    let TankShape::Box { length, width, height } = *shape else {
-        return Err(ModelError::Invalid(ANCF_NEEDS_BOX.into()));
-    };
     let mut counts = [0usize; 3];
     for (c, &vr) in counts.iter_mut().zip(&p.mesh_n) {
         let n = values.integer[vr as usize];
@@ -143,7 +141,13 @@ fn ancf_setup(values: &Values, shape: &TankShape, fill: f64) -> Result<AncfSetup
     if !(step.is_finite() && step > 0.0) {
         return Err(ModelError::Invalid(format!("solver.step = {step} must be positive")));
     }
-    Ok(AncfSetup { tank: [length, width, height], depth: fill * height, counts, params, step })
+    let contact = ContactParams {
+        stiffness: r(p.contact_stiffness),
+        friction: r(p.contact_friction),
+        ..ContactParams::default()
+    };
+    contact.validate().map_err(|e| ModelError::Invalid(e.to_string()))?;
+    Ok(AncfSetup { shape: *shape, fill, counts, params, contact, step })
 }
 
 impl Configuration {

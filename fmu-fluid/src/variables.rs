@@ -7,7 +7,7 @@ use std::sync::OnceLock;
 use fmi2::description::{Causality, DefaultExperiment, EnumerationType, Variability};
 use fmi2::slave::{leak, Capabilities, Depends, ModelInfo, Var, VarType, VariableTable};
 
-use crate::liquid::LiquidParams;
+use crate::liquid::{ContactParams, LiquidParams};
 use crate::tank::TankShape;
 
 /// Enumeration `TankShape`: values of the `tank.shape` parameter.
@@ -109,6 +109,7 @@ fn parameters() -> Vec<Var> {
 /// Parameters of the ancf fidelity (ignored by rigid).
 fn ancf_parameters() -> Vec<Var> {
     let defaults = LiquidParams::default();
+    let contact = ContactParams::default();
     let mut v =
         Var::vector("mesh.n", "ancf: elements of the liquid block", |name, description, i| Var {
             name,
@@ -138,6 +139,21 @@ fn ancf_parameters() -> Vec<Var> {
             "ancf: dynamic viscosity of the Navier-Stokes stress (water: 1e-3)",
             "Pa.s",
             defaults.viscosity,
+        )
+        .range(Some(0.0), None),
+        Var::parameter(
+            "contact.stiffness",
+            // Pa/m^1.5 has a half-integer exponent, which an FMI BaseUnit cannot hold.
+            "ancf, curved tanks: penalty stiffness K of the wall traction K d^1.5, in Pa/m^1.5 (0.4 mm under the half-full truck tank's 8 kPa)",
+            "",
+            contact.stiffness,
+        )
+        .range(Some(0.0), None),
+        Var::parameter(
+            "contact.friction",
+            "ancf, curved tanks: Coulomb friction coefficient between liquid and wall (thesis Sec. 3.3.1: 0.5)",
+            "",
+            contact.friction,
         )
         .range(Some(0.0), None),
     ]);

@@ -1,9 +1,9 @@
 //! fluid.fmu with `fidelity = ancf`, driven through the FMI layer's [`Instance`] (the
 //! same state machine the exported fmi2* functions wrap): the settled liquid at rest
 //! weighs what the rigid one does, a 0.3 g lateral step makes it slosh about −m a, a
-//! restored FMU state replays bit for bit, and a tank that is not a box is refused.
+//! restored FMU state replays bit for bit, and the truck's cylinder tank (penalty
+//! contact) carries the liquid's weight.
 
-use fluid::model::ANCF_NEEDS_BOX;
 use fluid::variables::{info, FIDELITY_ANCF, FIDELITY_RIGID, SHAPE_BOX, SHAPE_CYLINDER};
 use fluid::FluidModel;
 use fmi2::slave::{Instance, Logger};
@@ -164,12 +164,45 @@ fn a_restored_state_replays_bit_for_bit() {
     i.free_state(restored).unwrap();
 }
 
+/// The truck tank at its defaults (cylinder R 0.83 m, L 5.05 m, half full) with the
+/// thesis mesh: the contact-held liquid settles to the rigid liquid's weight (to the
+/// mesh volume's 6.6e-5) and stays there over 0.1 s of steps at rest.
 #[test]
-fn ancf_refuses_a_tank_that_is_not_a_box() {
-    let mut i = configured(FIDELITY_ANCF, SHAPE_CYLINDER, LATERAL_MESH);
-    let fail = i.exit_initialization_mode().expect_err("a cylinder is refused");
+fn ancf_truck_tank_weighs_what_the_rigid_liquid_does() {
+    let make = |fidelity: i32| {
+        let mut i =
+            Instance::<FluidModel>::new(Logger::new(None, std::ptr::null_mut(), "ancf", false));
+        i.setup_experiment(0.0, None).unwrap();
+        i.enter_initialization_mode().unwrap();
+        i.set_integer(&[integer("fidelity"), integer("tank.shape")], &[fidelity, SHAPE_CYLINDER])
+            .unwrap();
+        let mesh_vrs: Vec<u32> = (1..=3).map(|k| integer(&format!("mesh.n[{k}]"))).collect();
+        i.set_integer(&mesh_vrs, &[6, 4, 2]).unwrap();
+        i.set_real(&[real("solver.step")], &[0.01]).unwrap();
+        i.exit_initialization_mode().expect("initializes");
+        i
+    };
+    let (mut rigid, mut ancf) = (make(FIDELITY_RIGID), make(FIDELITY_ANCF));
+    let weight = -wrench(&mut rigid).0[2];
+    let mut worst = 0.0_f64;
+    for n in 0..=10 {
+        if n > 0 {
+            ancf.do_step((n - 1) as f64 * 0.01, 0.01).unwrap();
+        }
+        let (f, _) = wrench(&mut ancf);
+        worst = worst.max((f[2] / -weight - 1.0).abs()).max(f[0].abs().max(f[1].abs()) / weight);
+    }
+    println!("ancf truck tank at rest, 0.1 s: max wrench error {worst:.1e} of the weight");
+    assert!(worst < 1e-4, "{worst:e}");
+}
+
+/// The cylinder mesh needs two elements across; the message names the counts.
+#[test]
+fn ancf_cylinder_with_one_element_across_is_refused() {
+    let mut i = configured(FIDELITY_ANCF, SHAPE_CYLINDER, LATERAL_MESH.map(|_| 1));
+    let fail = i.exit_initialization_mode().expect_err("one element across is refused");
     assert_eq!(fail.status, Status::Error);
-    assert!(fail.message.contains(ANCF_NEEDS_BOX), "{}", fail.message);
+    assert!(fail.message.contains("below (1, 2, 1)"), "{}", fail.message);
 }
 
 #[test]

@@ -44,6 +44,8 @@ pub use motion::{FrameLoads, TankMotion, STANDARD_GRAVITY};
 pub use observe::Observation;
 pub use params::LiquidParams;
 pub use statics::{settle, settle_ramped, SettleParams, SettleReport};
-pub use tank_mesh::{reference_quality, ReferenceQuality, Surface, TankFace, TankMesh, CHECK_ORDER};
+pub use tank_mesh::{
+    reference_quality, ReferenceQuality, Surface, TankFace, TankMesh, CHECK_ORDER,
+};
 pub use walls::{Dofs, Wall, FIXED};
 pub use wrench::{LiquidWrench, Wrench};

@@ -1,0 +1,72 @@
+//! Hydrostatics of the ANCF liquid in the truck's cylinder tank, held by penalty contact
+//! alone (issue 3 validation): the thesis's 48-element mesh settles at rest so that the
+//! wrench on the tank is the weight, its torque is that of the weight at the liquid's
+//! centre of mass, and the liquid keeps its volume.
+//!
+//! Not yet the rail car: its mesh's head faces bulge up to 18 mm through the heads
+//! (the area-matched slopes at the seam, see `tank_mesh::axial`), the contact starts
+//! at MPa and the settle does not converge (2.2e7 N left after 200 iterations).
+
+use fluid::liquid::{
+    settle, Contact, ContactParams, Dofs, LiquidBody, LiquidParams, SettleParams, TankMesh,
+    TankMotion, STANDARD_GRAVITY,
+};
+use nalgebra::Vector3;
+
+/// The liquid of `mesh` in its tank, held by contact only, settled at rest.
+fn settled(mesh: TankMesh) -> (LiquidBody, Vec<f64>, usize) {
+    let built = mesh.build().unwrap();
+    let contact = Contact::new(&built, mesh.shape, ContactParams::default()).unwrap();
+    let dofs = Dofs::from_mask(&vec![false; built.coordinate_count()]);
+    let mut body = LiquidBody::with_contact(built, dofs, LiquidParams::default(), contact).unwrap();
+    body.set_motion(TankMotion::default());
+    let mut q = body.reference_coordinates();
+    // The start has no contact stiffness: a pseudo-time march first (as fluid.fmu does).
+    let p = SettleParams { initial_shift: 1e4, ..SettleParams::default() };
+    let report = settle(&mut body, &mut q, &p).expect("settles");
+    (body, q, report.iterations)
+}
+
+/// Wrench error against the mesh's weight and against the exact liquid's, torque error
+/// against c × F (relative to W R), volume error and the largest penetration.
+fn hydrostatics(mesh: TankMesh, radius: f64) -> [f64; 5] {
+    let (mut body, q, iterations) = settled(mesh);
+    let exact = mesh.shape.liquid(mesh.fill, LiquidParams::default().density).unwrap();
+    let weight = body.mass().total() * STANDARD_GRAVITY;
+    let exact_err = (weight / (exact.mass * STANDARD_GRAVITY) - 1.0).abs();
+    let zero = vec![0.0; q.len()];
+    let x = dynamics::Point { q: &q, v: &zero, vdot: &zero, lambda: &[] };
+    let w = body.wrench(&x).unwrap().world;
+    let obs = body.observe(&q, &zero).unwrap();
+    let force_err = (w.force - Vector3::new(0.0, 0.0, -weight)).norm() / weight;
+    let torque = obs.centre_of_mass.cross(&w.force);
+    let torque_err = (w.torque - torque).norm() / (weight * radius);
+    let penetration = body.contact_summary(&q).unwrap().max_penetration;
+    println!(
+        "{:?} fill {}: settled in {iterations} iterations; |F + W e_z|/W {force_err:.1e} \
+         (mesh weight against the exact liquid's {exact_err:.1e}), |T − c × F|/(W R) \
+         {torque_err:.1e}, volume error {:.2e}, centre of mass z {:.4} m (exact {:.4}), max \
+         penetration {:.2} mm",
+        mesh.counts,
+        mesh.fill,
+        obs.volume_error,
+        obs.centre_of_mass.z,
+        exact.com.z,
+        penetration * 1e3
+    );
+    [force_err, exact_err, torque_err, obs.volume_error.abs(), penetration]
+}
+
+/// The truck tank, half full, 6 × 4 × 2: the wall tractions add up to the weight.
+#[test]
+fn truck_tank_at_rest_carries_the_weight() {
+    let [force, exact, torque, volume, penetration] = hydrostatics(TankMesh::truck(), 0.83);
+    // Issue 3 asks 0.5 % and a volume error below 0.1 %. Reached: the mesh's weight to
+    // the settle tolerance, the exact liquid's to the mesh volume's 6.6e-5, the volume
+    // to the penalty's −p̄/k (3.5e-5), the wall penetration 0.43 mm.
+    assert!(force < 1e-9, "{force:e}");
+    assert!(exact < 7e-5, "{exact:e}");
+    assert!(torque < 1e-12, "{torque:e}");
+    assert!(volume < 4e-5, "{volume:e}");
+    assert!(penetration < 4.5e-4, "{penetration:e}");
+}
