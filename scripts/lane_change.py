@@ -1,7 +1,9 @@
 #!/usr/bin/env python3
-"""The default scene until the master lands: the half-full truck tank driven through the
-thesis's lane change (3.7 m in 4 s at 55 mph, Sec. 2.9.2) with prescribed motion,
-simulated by fluid.fmu in fmpy. Writes the wrench history as CSV and prints a summary.
+"""The half-full truck tank driven through the thesis's lane change (3.7 m in 4 s at
+55 mph, Sec. 2.9.2) with prescribed motion, simulated by fluid.fmu in fmpy, rigid and
+(with --fidelity ancf) as the ANCF liquid on the thesis's 48-element mesh. Writes the
+wrench (and the liquid's centre of mass) as CSV, prints a summary, and with --plot draws
+the ANCF wrench beside the rigid one and the centre of mass (issue 3's figure).
 
 The path is a cycloidal lane change, y(t) = Y (s - sin(2 pi s) / (2 pi)), s = t / T, whose
 lateral velocity and acceleration are zero at both ends; the tank heading follows the path
@@ -12,12 +14,14 @@ import argparse
 import math
 import pathlib
 import sys
+import time
 
 import numpy as np
 from fmpy import simulate_fmu
 from fmpy.util import write_csv
 
 MPH = 0.44704  # m/s
+FIDELITY = {"rigid": 1, "ancf": 2}  # fluid.fmu's Fidelity enumeration
 
 
 def lane_change(t, speed, offset, duration, start):
@@ -54,17 +58,32 @@ def main():
     parser.add_argument("--duration", type=float, default=4.0, help="lane-change time [s]")
     parser.add_argument("--stop", type=float, default=8.0, help="end of the run [s]")
     parser.add_argument("--step", type=float, default=0.005, help="communication step [s]")
+    parser.add_argument("--fidelity", choices=["rigid", "ancf"], default="rigid")
+    parser.add_argument("--solver-step", type=float, default=0.01, help="ancf internal step [s]")
+    parser.add_argument("--plot", help="with --fidelity ancf: write a PNG of ancf beside rigid")
     args = parser.parse_args()
+    if args.fidelity == "ancf" and args.out == parser.get_default("out"):
+        args.out = "out/lane_change_ancf.csv"
 
     speed = args.speed_mph * MPH
     t = np.arange(0.0, args.stop + args.step / 2, args.step / 10)
     motion = lane_change(t, speed, args.offset, args.duration, start=1.0)
     signal = np.array(list(zip(t, *motion.values())), dtype=[("time", float)] + [(n, float) for n in motion])
-    outputs = ["wrench.f[1]", "wrench.f[2]", "wrench.f[3]", "wrench.t[1]", "wrench.t[2]", "wrench.t[3]"]
-    # Inputs are held over each step (fmpy 0.3 can pass input derivatives for at most
-    # nine inputs, and this scene has nineteen), so keep the step small.
-    result = simulate_fmu(args.fmu, stop_time=args.stop, output_interval=args.step, input=signal,
-                          output=outputs)
+    outputs = ["wrench.f[1]", "wrench.f[2]", "wrench.f[3]", "wrench.t[1]", "wrench.t[2]", "wrench.t[3]",
+               "liquid.com[1]", "liquid.com[2]", "liquid.com[3]"]
+
+    def run(fidelity):
+        start = {"fidelity": FIDELITY[fidelity]}
+        if fidelity == "ancf":
+            start.update({"mesh.n[1]": 6, "mesh.n[2]": 4, "mesh.n[3]": 2, "solver.step": args.solver_step})
+        # Inputs are held over each step (fmpy 0.3 can pass input derivatives for at most
+        # nine inputs, and this scene has nineteen), so keep the step small.
+        return simulate_fmu(args.fmu, stop_time=args.stop, output_interval=args.step, input=signal,
+                            output=outputs, start_values=start)
+
+    clock = time.perf_counter()
+    result = run(args.fidelity)
+    wall = time.perf_counter() - clock
     out = pathlib.Path(args.out)
     out.parent.mkdir(parents=True, exist_ok=True)
     write_csv(str(out), result)
@@ -72,12 +91,50 @@ def main():
     mass = -result["wrench.f[3]"][0] / 9.81
     peak_lateral = np.abs(result["wrench.f[2]"]).max()
     peak_accel = 2.0 * math.pi * args.offset / args.duration ** 2
-    print(f"lane change {args.offset} m in {args.duration} s at {args.speed_mph} mph, rigid liquid")
+    print(f"lane change {args.offset} m in {args.duration} s at {args.speed_mph} mph, "
+          f"{args.fidelity} liquid: {args.stop} s in {wall:.1f} s wall")
     print(f"  liquid mass {mass:.1f} kg; peak lateral force on the tank {peak_lateral / 1e3:.2f} kN "
           f"(m a_max = {mass * peak_accel / 1e3:.2f} kN at a_max = {peak_accel:.3f} m/s2)")
     print(f"  peak roll torque {np.abs(result['wrench.t[1]']).max() / 1e3:.2f} kN.m")
+    if args.fidelity == "ancf":
+        com = result["liquid.com[2]"]
+        print(f"  lateral centre of mass {com.min() * 100:.2f} .. {com.max() * 100:.2f} cm (tank frame)")
     print(f"  wrote {out} ({len(result)} rows)")
+    if args.plot:
+        plot(args.plot, run("rigid"), result, args)
     return 0
+
+
+def plot(path, rigid, ancf, args):
+    """The ANCF wrench beside the rigid one, and the ANCF centre of mass."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(2, 2, figsize=(11, 7), sharex=True)
+    t = ancf["time"]
+    for a, name, scale, label in [(ax[0, 0], "wrench.f[2]", 1e-3, "lateral force on the tank [kN]"),
+                                  (ax[0, 1], "wrench.t[1]", 1e-3, "roll torque on the tank [kN m]"),
+                                  (ax[1, 0], "wrench.f[3]", 1e-3, "vertical force on the tank [kN]")]:
+        a.plot(rigid["time"], rigid[name] * scale, "k--", label="rigid liquid")
+        a.plot(t, ancf[name] * scale, "b", label="ANCF liquid (48 elements)")
+        a.set_ylabel(label)
+        a.grid(True)
+    ax[0, 0].legend()
+    for k, colour in zip((1, 2, 3), "rgb"):
+        rest = ancf[f"liquid.com[{k}]"][0]
+        ax[1, 1].plot(t, (ancf[f"liquid.com[{k}]"] - rest) * 100, colour, label="xyz"[k - 1])
+    ax[1, 1].set_ylabel("ANCF centre of mass from rest [cm], tank frame")
+    ax[1, 1].legend()
+    ax[1, 1].grid(True)
+    for a in ax[1]:
+        a.set_xlabel("time [s]")
+    fig.suptitle(f"Truck tank, half full, lane change {args.offset} m in {args.duration} s at "
+                 f"{args.speed_mph:g} mph (prescribed motion)")
+    fig.tight_layout()
+    pathlib.Path(path).parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path, dpi=90)
+    print(f"  wrote {path}")
 
 
 if __name__ == "__main__":

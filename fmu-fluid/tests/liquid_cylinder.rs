@@ -70,3 +70,47 @@ fn truck_tank_at_rest_carries_the_weight() {
     assert!(volume < 4e-5, "{volume:e}");
     assert!(penetration < 4.5e-4, "{penetration:e}");
 }
+
+/// Issue 3, steady acceleration: under a constant lateral 0.3 g the free surface turns
+/// normal to g − a, so in the circular cross-section the liquid segment is the rest
+/// segment rotated about the axis by θ = atan 0.3: its centre of mass moves sideways
+/// by d_c sin θ (d_c its depth below the axis at rest), against the acceleration, and
+/// the wrench is m (g − a).
+///
+/// 41-47 s in release (the load steps near 0.3 g take hundreds of shifted-Newton
+/// iterations, as in the box's steady-acceleration test): run with
+/// `cargo test --release -p fmu-fluid --test liquid_cylinder -- --ignored`.
+#[test]
+#[ignore = "47 s in release, far longer in debug"]
+fn truck_tank_under_0_3_g_lateral_tilts_its_liquid_about_the_axis() {
+    use fluid::liquid::settle_ramped;
+    let (mut body, mut q, _) = settled(TankMesh::truck());
+    let zero = vec![0.0; q.len()];
+    let rest = body.observe(&q, &zero).unwrap().centre_of_mass;
+    let a = 0.3 * STANDARD_GRAVITY;
+    let target = TankMotion { acceleration: Vector3::new(0.0, a, 0.0), ..TankMotion::default() };
+    let p = SettleParams { tolerance: 1e-7, max_iterations: 40, ..SettleParams::default() };
+    let report = settle_ramped(&mut body, &mut q, &target, 30, &p).expect("settles under 0.3 g");
+    let obs = body.observe(&q, &zero).unwrap();
+    let x = dynamics::Point { q: &q, v: &zero, vdot: &zero, lambda: &[] };
+    let w = body.wrench(&x).unwrap().world;
+    let theta = 0.3_f64.atan();
+    let d_c = -rest.z;
+    let expected = -d_c * theta.sin();
+    let shift = obs.centre_of_mass.y - rest.y;
+    let m = body.mass().total();
+    let load = Vector3::new(0.0, -m * a, -m * STANDARD_GRAVITY);
+    let wrench_err = (w.force - load).norm() / load.norm();
+    println!(
+        "truck tank, 0.3 g lateral: settled ({} iterations of the last load step); centre of \
+         mass y shift {shift:.5} m vs −d_c sin θ = {expected:.5} m (rel. error {:.1e}), z rise \
+         {:.5} m vs d_c (1 − cos θ) = {:.5} m; wrench error {wrench_err:.1e}",
+        report.iterations,
+        shift / expected - 1.0,
+        obs.centre_of_mass.z - rest.z,
+        d_c * (1.0 - theta.cos()),
+    );
+    // Issue 3 asks 5 % and 1 %; reached 4.0e-5 and 6.0e-8 (the settle tolerance).
+    assert!((shift / expected - 1.0).abs() < 5e-5);
+    assert!(wrench_err < 1e-7);
+}
