@@ -242,6 +242,30 @@ fn press_in(body: &LiquidBody, q: &mut [f64], depth: f64) -> f64 {
     floor
 }
 
+/// A settled contact body: the settle's report, the wrench's errors against the weight
+/// through the centre of mass (torque relative to W · 0.5 m), contact and observation.
+struct Settled {
+    report: fluid::liquid::SettleReport,
+    force: Vector3<f64>,
+    force_error: f64,
+    torque_error: f64,
+    summary: fluid::liquid::ContactSummary,
+    obs: fluid::liquid::Observation,
+}
+
+fn settle_and_measure(body: &mut LiquidBody, q: &mut [f64]) -> Settled {
+    let report = settle(body, q, &SettleParams::default()).expect("settles");
+    let zero = vec![0.0; q.len()];
+    let wrench = body.wrench(&at_rest(q, &zero)).unwrap();
+    let obs = body.observe(q, &zero).unwrap();
+    let summary = body.contact_summary(q).unwrap();
+    let weight = Vector3::new(0.0, 0.0, -body.mass().total() * STANDARD_GRAVITY);
+    let force_error = (wrench.world.force - weight).norm() / weight.norm();
+    let torque_error =
+        (wrench.world.torque - obs.centre_of_mass.cross(&weight)).norm() / (weight.norm() * 0.5);
+    Settled { report, force: wrench.world.force, force_error, torque_error, summary, obs }
+}
+
 /// Water 0.5 m deep in the 1 m box tank, 2×1×1 elements, nothing fixed: held by
 /// contact with the floor and the four side walls alone, it settles to the weight
 /// through the centre of mass, with a penetration of a fraction of a millimetre.
@@ -253,30 +277,24 @@ fn block_held_by_contact_alone_settles_to_the_weight() {
     let mut body = contact_body(&block, BOX, params);
     let mut q = body.reference_coordinates();
     let floor = press_in(&body, &mut q, depth);
-    let report = settle(&mut body, &mut q, &SettleParams::default()).expect("settles");
-    let zero = vec![0.0; q.len()];
-    let wrench = body.wrench(&at_rest(&q, &zero)).unwrap();
-    let obs = body.observe(&q, &zero).unwrap();
-    let summary = body.contact_summary(&q).unwrap();
-    let weight = Vector3::new(0.0, 0.0, -body.mass().total() * STANDARD_GRAVITY);
-    let force_error = (wrench.world.force - weight).norm() / weight.norm();
-    let torque_error =
-        (wrench.world.torque - obs.centre_of_mass.cross(&weight)).norm() / (weight.norm() * 0.5);
+    let Settled { report, force, force_error, torque_error, summary, obs } =
+        settle_and_measure(&mut body, &mut q);
     eprintln!(
         "held by contact: {} iterations, residual {:.1e} N; force {:?} N (error {force_error:.1e}); \
          torque error {torque_error:.1e}; max penetration {:.3e} m (expected floor {floor:.3e} m); \
          {} of {} points active; volume error {:.2e}; min det J {:.6}",
         report.iterations,
         report.residual,
-        wrench.world.force.as_slice(),
+        force.as_slice(),
         summary.max_penetration,
         summary.active_points,
         summary.points,
         obs.volume_error,
         obs.min_det
     );
-    assert!(force_error < 5e-3, "force error {force_error:e}");
-    assert!(torque_error < 5e-3, "torque error {torque_error:e}");
+    // Issue 3 asks 0.5 %; reached 1.5e-13 and 1.1e-13 (the settle tolerance).
+    assert!(force_error < 1e-11, "force error {force_error:e}");
+    assert!(torque_error < 1e-11, "torque error {torque_error:e}");
     assert!(summary.max_penetration > 0.0 && summary.max_penetration < 1e-3, "{summary:?}");
     assert!(obs.min_det > 0.999, "min det J {}", obs.min_det);
 }
@@ -348,20 +366,14 @@ fn side_walls_fixed_and_floor_by_contact_settle_to_the_weight() {
             q[f] -= floor;
         }
     }
-    let report = settle(&mut body, &mut q, &SettleParams::default()).expect("settles");
-    let zero = vec![0.0; q.len()];
-    let wrench = body.wrench(&at_rest(&q, &zero)).unwrap();
-    let obs = body.observe(&q, &zero).unwrap();
-    let summary = body.contact_summary(&q).unwrap();
-    let weight = Vector3::new(0.0, 0.0, -body.mass().total() * STANDARD_GRAVITY);
-    let force_error = (wrench.world.force - weight).norm() / weight.norm();
-    let torque_error =
-        (wrench.world.torque - obs.centre_of_mass.cross(&weight)).norm() / (weight.norm() * 0.5);
+    let Settled { report, force_error, torque_error, summary, .. } =
+        settle_and_measure(&mut body, &mut q);
     eprintln!(
         "walls + floor contact: {} iterations; force error {force_error:.1e}, torque error \
          {torque_error:.1e}; max penetration {:.3e} m; {} points active",
         report.iterations, summary.max_penetration, summary.active_points
     );
-    assert!(force_error < 5e-3 && torque_error < 5e-3, "{force_error:e} {torque_error:e}");
+    // Reached 3.7e-12 (force).
+    assert!(force_error < 1e-10 && torque_error < 1e-10, "{force_error:e} {torque_error:e}");
     assert!(summary.max_penetration > 0.0 && summary.max_penetration < 1e-3, "{summary:?}");
 }
