@@ -42,17 +42,19 @@ fn hydrostatics(mesh: TankMesh, radius: f64) -> [f64; 5] {
     let torque = obs.centre_of_mass.cross(&w.force);
     let torque_err = (w.torque - torque).norm() / (weight * radius);
     let penetration = body.contact_summary(&q).unwrap().max_penetration;
+    assert!(obs.min_det > 0.5, "min det J {}", obs.min_det);
     println!(
         "{:?} fill {}: settled in {iterations} iterations; |F + W e_z|/W {force_err:.1e} \
          (mesh weight against the exact liquid's {exact_err:.1e}), |T − c × F|/(W R) \
          {torque_err:.1e}, volume error {:.2e}, centre of mass z {:.4} m (exact {:.4}), max \
-         penetration {:.2} mm",
+         penetration {:.2} mm, min det J {:.4}",
         mesh.counts,
         mesh.fill,
         obs.volume_error,
         obs.centre_of_mass.z,
         exact.com.z,
-        penetration * 1e3
+        penetration * 1e3,
+        obs.min_det
     );
     [force_err, exact_err, torque_err, obs.volume_error.abs(), penetration]
 }
@@ -69,6 +71,21 @@ fn truck_tank_at_rest_carries_the_weight() {
     assert!(torque < 1e-12, "{torque:e}");
     assert!(volume < 4e-5, "{volume:e}");
     assert!(penetration < 4.5e-4, "{penetration:e}");
+}
+
+/// Hard cases of the fill: nearly empty (0.1, a thin film along the bottom) and nearly
+/// full (0.9) truck tanks, the thesis mesh's counts: they settle at rest with the same
+/// balance (the exact liquid's weight to the mesh volume's 7.3e-6 and 3.5e-4) and no
+/// element near inversion.
+#[test]
+fn truck_tank_nearly_empty_and_nearly_full_carry_the_weight() {
+    for (fill, exact_bound) in [(0.1, 8e-6), (0.9, 3.6e-4)] {
+        let mesh = TankMesh::new(fluid::tank::TankShape::truck(), fill, [6, 4, 2]).unwrap();
+        let [force, exact, torque, volume, _] = hydrostatics(mesh, 0.83);
+        assert!(force < 1e-9 && torque < 1e-10, "fill {fill}: {force:e} {torque:e}");
+        assert!(exact < exact_bound, "fill {fill}: {exact:e}");
+        assert!(volume < 1e-4, "fill {fill}: {volume:e}");
+    }
 }
 
 /// Issue 3, steady acceleration: under a constant lateral 0.3 g the free surface turns
