@@ -8,8 +8,14 @@ without process start and loading) and of the whole process, the real-time facto
 the error of the tire normal forces against the finest step (max |dF_z| over the ten
 tires and the run, relative to the largest F_z).
 
+With --fidelities: the thesis's Table 4.3 analogue instead, measured in one run: the
+lane change with the rigid payload (vehicle.fmu alone), with the rigid liquid FMU and
+with the ANCF liquid FMU (48 elements), each strongly coupled as its scene says; wall
+time, ratio to the first, iterations per macro step.
+
 Run after scripts/build-fmus and `cargo build --release -p master`:
     .venv/bin/python scripts/bench_truck.py [--repeat 3] [--steps 1e-3 2e-3 5e-3 1e-2]
+    .venv/bin/python scripts/bench_truck.py --fidelities [--repeat 1]
 Each time is the best of --repeat runs (these machines are noisy)."""
 
 import argparse
@@ -54,11 +60,45 @@ def run(scene):
     return wall, total
 
 
+FIDELITY_SCENES = [
+    ("rigid payload (vehicle.fmu alone)", "truck_lane_change_rigid.toml"),
+    ("rigid liquid FMU, coupled", "truck_lane_change_rigid_fluid.toml"),
+    ("ANCF liquid FMU (48 elements), coupled", "truck_lane_change_ancf.toml"),
+]
+
+
+def fidelities(repeat):
+    """Table 4.3's analogue: each scene as committed, the best of `repeat` runs."""
+    rows = []
+    with tempfile.TemporaryDirectory() as d:
+        for label, name in FIDELITY_SCENES:
+            best = None
+            for _ in range(repeat):
+                csv = pathlib.Path(d) / "out.csv"
+                out = subprocess.run([str(MASTER), "run", str(ROOT / "scenes" / name), "-q", "--csv", str(csv)],
+                                     capture_output=True, text=True)
+                if out.returncode != 0:
+                    sys.exit(f"master failed on {name}:\n{out.stdout}\n{out.stderr}")
+                wall = float(re.search(r"wall time\s+([0-9.]+) s", out.stdout).group(1))
+                its = re.search(r"iterations/step\s+mean ([0-9.]+), max ([0-9]+)", out.stdout).groups()
+                if best is None or wall < best[0]:
+                    best = (wall, its)
+            rows.append((label, *best))
+    print(f"lane change, {SIMULATED} s simulated, 10 ms macro steps; best of {repeat}")
+    print("| model | run wall time | ratio to the rigid payload | real-time factor | iterations per step (mean, max) |")
+    print("|---|---|---|---|---|")
+    for label, wall, (mean, most) in rows:
+        print(f"| {label} | {wall:.2f} s | {wall / rows[0][1]:.1f} | {SIMULATED / wall:.3f} | {mean}, {most} |")
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--repeat", type=int, default=3)
     ap.add_argument("--steps", type=float, nargs="+", default=[1e-3, 2e-3, 5e-3, 1e-2])
+    ap.add_argument("--fidelities", action="store_true", help="Table 4.3's analogue instead")
     args = ap.parse_args()
+    if args.fidelities:
+        return fidelities(args.repeat)
     with tempfile.TemporaryDirectory() as d:
         rows = []
         for step in sorted(args.steps):
