@@ -81,7 +81,9 @@ impl AncfSetup {
             .map_err(fail)?
             .build()
             .map_err(fail)?;
-        let contact = Contact::new(&mesh, self.shape, self.contact).map_err(fail)?;
+        // The mesh conforms to the tank: its reference boundary is the wall at rest.
+        let params = ContactParams { reference_gaps: true, ..self.contact };
+        let contact = Contact::new(&mesh, self.shape, params).map_err(fail)?;
         let dofs = Dofs::from_mask(&vec![false; mesh.coordinate_count()]);
         LiquidBody::with_contact(mesh, dofs, self.params, contact).map_err(fail)
     }

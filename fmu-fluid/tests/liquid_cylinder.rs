@@ -1,11 +1,12 @@
-//! Hydrostatics of the ANCF liquid in the truck's cylinder tank, held by penalty contact
-//! alone (issue 3 validation): the thesis's 48-element mesh settles at rest so that the
-//! wrench on the tank is the weight, its torque is that of the weight at the liquid's
-//! centre of mass, and the liquid keeps its volume.
+//! Hydrostatics of the ANCF liquid in the curved tanks, held by penalty contact alone
+//! (issue 3 validation): the thesis's truck mesh (48 elements) and rail-car mesh (32)
+//! settle at rest so that the wrench on the tank is the weight, its torque is that of
+//! the weight at the liquid's centre of mass, and the liquid keeps its volume.
 //!
-//! Not yet the rail car: its mesh's head faces bulge up to 18 mm through the heads
-//! (the area-matched slopes at the seam, see `tank_mesh::axial`), the contact starts
-//! at MPa and the settle does not converge (2.2e7 N left after 200 iterations).
+//! Regression (rail car): its head faces bulge up to 18 mm through the heads (the
+//! area-matched slopes at the seam, `tank_mesh::axial`); against the exact wall the
+//! contact started at MPa and the settle never converged (2.2e7 N left after 200
+//! iterations). Contact now measures beyond each point's reference gap.
 
 use fluid::liquid::{
     settle, Contact, ContactParams, Dofs, LiquidBody, LiquidParams, SettleParams, TankMesh,
@@ -16,7 +17,8 @@ use nalgebra::Vector3;
 /// The liquid of `mesh` in its tank, held by contact only, settled at rest.
 fn settled(mesh: TankMesh) -> (LiquidBody, Vec<f64>, usize) {
     let built = mesh.build().unwrap();
-    let contact = Contact::new(&built, mesh.shape, ContactParams::default()).unwrap();
+    let params = ContactParams { reference_gaps: true, ..ContactParams::default() };
+    let contact = Contact::new(&built, mesh.shape, params).unwrap();
     let dofs = Dofs::from_mask(&vec![false; built.coordinate_count()]);
     let mut body = LiquidBody::with_contact(built, dofs, LiquidParams::default(), contact).unwrap();
     body.set_motion(TankMotion::default());
@@ -71,6 +73,18 @@ fn truck_tank_at_rest_carries_the_weight() {
     assert!(torque < 1e-12, "{torque:e}");
     assert!(volume < 4e-5, "{volume:e}");
     assert!(penetration < 4.5e-4, "{penetration:e}");
+}
+
+/// The rail car, half full, 4 × 4 × 2 with its ellipsoidal heads.
+#[test]
+fn rail_car_at_rest_carries_the_weight() {
+    let shape = fluid::tank::TankShape::rail_car();
+    let fluid::tank::TankShape::EllipsoidalEnds { radius, .. } = shape else { unreachable!() };
+    let [force, exact, torque, volume, _] = hydrostatics(TankMesh::rail_car(), radius);
+    // Reached: 7.7e-11, the mesh volume's 4.3e-4, 5.9e-10, 5.2e-5 (21 iterations).
+    assert!(force < 1e-9 && torque < 1e-9, "{force:e} {torque:e}");
+    assert!(exact < 4.4e-4, "{exact:e}");
+    assert!(volume < 6e-5, "{volume:e}");
 }
 
 /// Hard cases of the fill: nearly empty (0.1, a thin film along the bottom) and nearly

@@ -12,6 +12,8 @@
 //!
 //! t is a traction \[Pa\] per unit reference area (see [`super::surface`]). The clamp at
 //! zero forbids adhesion when the damping term pulls during a fast separation. The
+//! Each point may carry a reference gap g ≥ 0 (see [`super::set::Contact::new`]): δ is
+//! measured beyond it, δ_eff = δ − g. The
 //! Jacobian ∂t/∂(r, v) (3×6) comes from forward-mode dual numbers through the geometry
 //! and the law, so it is exact wherever the law is smooth (everywhere except the
 //! clamp, where it is the one-sided derivative, and δ = 0, where p_n is C¹ in r but
@@ -39,27 +41,34 @@ fn dot<D: DualNum<Primitive = f64> + Copy>(a: &Vec3<D>, b: &Vec3<D>) -> D {
 }
 
 impl ContactLaw {
-    /// Whether `r` \[m\] penetrates any wall (the cheap test before the traction).
-    pub fn touches(&self, r: &Vector3<f64>) -> bool {
-        penetrations(&self.tank, &[r.x, r.y, r.z]).iter().any(Option::is_some)
+    /// Whether `r` \[m\] penetrates any wall deeper than the gap `gap` \[m\] (the cheap
+    /// test before the traction).
+    pub fn touches(&self, r: &Vector3<f64>, gap: f64) -> bool {
+        penetrations(&self.tank, &[r.x, r.y, r.z]).iter().flatten().any(|w| w.depth > gap)
     }
 
     /// The traction t \[Pa\] at position r \[m\] moving with v \[m/s\] (tank frame).
     pub fn traction(&self, r: &Vector3<f64>, v: &Vector3<f64>) -> Vector3<f64> {
-        Vector3::from(self.traction_generic(&[r.x, r.y, r.z], &[v.x, v.y, v.z]))
+        self.traction_beyond(r, v, 0.0)
     }
 
-    /// The traction and its Jacobian ∂t/∂(r, v).
+    /// The traction of a point with the reference gap `gap` \[m\].
+    pub fn traction_beyond(&self, r: &Vector3<f64>, v: &Vector3<f64>, gap: f64) -> Vector3<f64> {
+        Vector3::from(self.traction_generic(&[r.x, r.y, r.z], &[v.x, v.y, v.z], gap))
+    }
+
+    /// The traction and its Jacobian ∂t/∂(r, v), beyond the reference gap `gap` \[m\].
     pub fn traction_jacobian(
         &self,
         r: &Vector3<f64>,
         v: &Vector3<f64>,
+        gap: f64,
     ) -> (Vector3<f64>, TractionJacobian) {
         type D = DualSVec64<6>;
         let seed = |x: f64, i: usize| D::from_re(x).derivative(i);
         let rd = [seed(r.x, 0), seed(r.y, 1), seed(r.z, 2)];
         let vd = [seed(v.x, 3), seed(v.y, 4), seed(v.z, 5)];
-        let t = self.traction_generic(&rd, &vd);
+        let t = self.traction_generic(&rd, &vd, gap);
         let mut jac = TractionJacobian::zeros();
         for (a, ta) in t.iter().enumerate() {
             // A component untouched by any seed carries no derivative part (eps None).
@@ -75,10 +84,15 @@ impl ContactLaw {
         &self,
         r: &Vec3<D>,
         v: &Vec3<D>,
+        gap: f64,
     ) -> Vec3<D> {
         let mut t = [D::zero(); 3];
         for wall in penetrations(&self.tank, r).into_iter().flatten() {
-            let pn = self.normal_pressure(wall.depth, dot(&wall.normal, v));
+            let depth = wall.depth - gap;
+            if depth.re() <= 0.0 {
+                continue;
+            }
+            let pn = self.normal_pressure(depth, dot(&wall.normal, v));
             if pn.re() <= 0.0 {
                 continue;
             }

@@ -48,6 +48,12 @@ pub struct ContactParams {
     /// converges in nine Newton steps with 4×4, which also integrate the face's cubic
     /// fields exactly (degree 7 per direction).
     pub face_order: usize,
+    /// Measure each point's penetration beyond its depth outside the tank in the
+    /// reference configuration (see [`crate::liquid::Contact::new`]). For meshes built to
+    /// conform to the tank ([`crate::liquid::TankMesh`]), whose cubic faces can only
+    /// approximate a curved wall. Default false: penetration from the exact wall, so that
+    /// a block set into the walls on purpose is pushed back.
+    pub reference_gaps: bool,
 }
 
 impl Default for ContactParams {
@@ -58,6 +64,7 @@ impl Default for ContactParams {
             friction: 0.5,
             slip_velocity: 0.01,
             face_order: 4,
+            reference_gaps: false,
         }
     }
 }

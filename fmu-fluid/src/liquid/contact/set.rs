@@ -50,6 +50,14 @@ pub struct ContactSummary {
 
 impl Contact {
     /// Contact points on the boundary faces of `mesh` against the walls of `tank`.
+    ///
+    /// With `params.reference_gaps`, a point that lies outside the tank already in the
+    /// mesh's reference configuration gets that depth as its gap: the wall it is pushed
+    /// back by is where the mesh puts the boundary at rest. Why: a cubic element face can follow a curved wall only
+    /// approximately, and where it bulges out (the rail car's heads: 18 mm at the seam
+    /// with the shell, whose slope is infinite) a penalty against the exact wall would
+    /// start at MPa and push the liquid off its reference volume. On meshes that stay
+    /// inside (the truck tank, boxes) every gap is zero.
     pub fn new(
         mesh: &Mesh,
         tank: TankShape,
@@ -57,7 +65,13 @@ impl Contact {
     ) -> Result<Contact, LiquidError> {
         params.validate()?;
         tank.validate().map_err(|e| LiquidError::InvalidParameter(e.to_string()))?;
-        let points = contact_points(mesh, params.face_order)?;
+        let mut points = contact_points(mesh, params.face_order)?;
+        let mut el_e = ElementCoordinates::zeros();
+        for p in points.iter_mut().filter(|_| params.reference_gaps) {
+            mesh.gather(p.element, mesh.reference(), &mut el_e);
+            let r = interpolate(&el_e, &p.values);
+            p.gap = max_penetration(&tank, &[r.x, r.y, r.z]).max(0.0);
+        }
         let mut start = vec![0; mesh.element_count() + 1];
         for p in &points {
             start[p.element + 1] += 1;
@@ -99,10 +113,10 @@ impl Contact {
         let mut w = Wrench::default();
         for p in self.element_points(el) {
             let r = interpolate(e, &p.values);
-            if !self.law.touches(&r) {
+            if !self.law.touches(&r, p.gap) {
                 continue;
             }
-            let f = self.law.traction(&r, &interpolate(e_dot, &p.values)) * p.weight;
+            let f = self.law.traction_beyond(&r, &interpolate(e_dot, &p.values), p.gap) * p.weight;
             for i in 0..SHAPE_COUNT {
                 for a in 0..3 {
                     q[3 * i + a] += p.values[i] * f[a];
@@ -126,10 +140,11 @@ impl Contact {
     ) {
         for p in self.element_points(el) {
             let r = interpolate(e, &p.values);
-            if !self.law.touches(&r) {
+            if !self.law.touches(&r, p.gap) {
                 continue;
             }
-            let (_, jac) = self.law.traction_jacobian(&r, &interpolate(e_dot, &p.values));
+            let v = interpolate(e_dot, &p.values);
+            let (_, jac) = self.law.traction_jacobian(&r, &v, p.gap);
             let jac = jac * -p.weight;
             add_kron(&p.values, &jac.fixed_columns::<3>(0).into_owned(), stiffness);
             add_kron(&p.values, &jac.fixed_columns::<3>(3).into_owned(), damping);

@@ -43,6 +43,9 @@ pub struct ContactPoint {
     pub values: ShapeValues,
     /// Reference area weight w_p \[m²\].
     pub weight: f64,
+    /// Reference gap g_p ≥ 0 \[m\]: how far the point lies outside the tank in the
+    /// reference configuration ([`super::set::Contact::new`]).
+    pub gap: f64,
 }
 
 /// The local node numbers (0..8) of the face ξ_axis = side.
@@ -100,7 +103,13 @@ pub fn contact_points(mesh: &Mesh, order: usize) -> Result<Vec<ContactPoint>, Li
                 let weight = wb * wc * tb.cross(&tc).norm();
                 if weight > 0.0 {
                     let values = shape_functions(dims, &parent);
-                    points.push(ContactPoint { element: face.element, parent, values, weight });
+                    points.push(ContactPoint {
+                        element: face.element,
+                        parent,
+                        values,
+                        weight,
+                        gap: 0.0,
+                    });
                 }
             }
         }
