@@ -200,23 +200,38 @@ impl AncfLiquid {
         &self.setup
     }
 
-    /// Advances from the communication point `t` to `t_end` under `motion` held over
-    /// the step. The FMU's time is authoritative: the state's time is set to `t` (it
+    /// Advances from the communication point `t` to `t_end` in even sub-steps of at
+    /// most the nominal step, the tank's motion at each sub-step's end from
+    /// `motion_at(τ)`, τ the time into the step (the inputs' polynomial when the master
+    /// sets input derivatives: generalized-alpha balances the loads at the end of its
+    /// step). The FMU's time is authoritative: the state's time is set to `t` (it
     /// differs only before the first step when the experiment does not start at 0).
     /// Newton failing at the smallest step is `Err(Discard)`; anything else an error.
-    pub fn advance(&mut self, motion: TankMotion, t: f64, t_end: f64) -> Result<(), AdvanceError> {
-        self.body.set_motion(motion);
+    pub fn advance(
+        &mut self,
+        motion_at: impl Fn(f64) -> TankMotion,
+        t: f64,
+        t_end: f64,
+    ) -> Result<(), AdvanceError> {
         self.state.t = t;
+        let h = t_end - t;
+        let n = ((h / self.params.h) * (1.0 - 1e-12)).ceil().max(1.0) as usize;
         let AncfLiquid { body, state, params, integrator, .. } = self;
-        let result = liquid_integrator(integrator, body, params)
-            .and_then(|i| i.integrate_to(body, state, t_end));
-        match result {
-            Ok(_) => Ok(()),
-            Err(e @ Error::NewtonFailure { .. }) => {
-                Err(AdvanceError::Discard(format!("ancf: {e}")))
+        for k in 1..=n {
+            let tau = if k == n { h } else { h * k as f64 / n as f64 };
+            body.set_motion(motion_at(tau));
+            let target = if k == n { t_end } else { t + tau };
+            let result = liquid_integrator(integrator, body, params)
+                .and_then(|i| i.integrate_to(body, state, target));
+            match result {
+                Ok(_) => {}
+                Err(e @ Error::NewtonFailure { .. }) => {
+                    return Err(AdvanceError::Discard(format!("ancf: {e}")))
+                }
+                Err(e) => return Err(AdvanceError::Invalid(format!("ancf: {e}"))),
             }
-            Err(e) => Err(AdvanceError::Invalid(format!("ancf: {e}"))),
         }
+        Ok(())
     }
 
     /// Wrench and observables at the current state and motion.

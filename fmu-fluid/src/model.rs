@@ -346,10 +346,9 @@ impl Model for FluidModel {
     /// The frozen liquid has no dynamics of its own: the wrench at `t + h` follows from
     /// the inputs extrapolated to `t + h` (held constant unless input derivatives are set).
     ///
-    /// Ancf: the tank motion of the inputs at `t + h` (the held inputs, or their
-    /// extrapolation by the input derivatives) is held over the whole step while the
-    /// integrator sub-steps to land on `t + h`; Newton failing at the smallest sub-step
-    /// is fmi2Discard.
+    /// Ancf: the integrator sub-steps to land on `t + h`, the tank motion at each
+    /// sub-step's end following the inputs (held, or their polynomial when input
+    /// derivatives are set); Newton failing at the smallest sub-step is fmi2Discard.
     fn do_step(&mut self, values: &mut Values, step: &Step) -> Result<(), ModelError> {
         let at_end = |vr: u32| step.inputs.value_at(values, vr as usize, step.h);
         let mut end = values.clone();
@@ -359,11 +358,14 @@ impl Model for FluidModel {
         let c = self.config()?;
         if c.ancf.is_some() {
             check_quaternion(&end)?;
-            let motion = liquid_motion(at_end, &c.gravity);
+            let gravity = c.gravity;
+            let motion_at = |tau: f64| {
+                liquid_motion(|vr| step.inputs.value_at(values, vr as usize, tau), &gravity)
+            };
             let liquid = self.ancf.as_mut().ok_or_else(|| {
                 ModelError::Invalid("ancf liquid stepped before initialization".into())
             })?;
-            liquid.advance(motion, step.t, step.t + step.h).map_err(|e| match e {
+            liquid.advance(motion_at, step.t, step.t + step.h).map_err(|e| match e {
                 AdvanceError::Discard(m) => ModelError::Discard(m),
                 AdvanceError::Invalid(m) => ModelError::Invalid(m),
             })?;

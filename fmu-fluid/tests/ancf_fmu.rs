@@ -218,3 +218,28 @@ fn ancf_refuses_derivatives_rather_than_returning_wrong_ones() {
     let fail = i.get_output_derivatives(&f, &[1, 1, 1], &mut out).expect_err("refused");
     assert!(fail.message.contains("ancf"), "{}", fail.message);
 }
+
+/// Between communication points the tank motion follows the inputs' derivatives: one
+/// 40 ms step with d(tank.a[2])/dt = 30 m/s³ set (4 internal steps of 10 ms) gives what
+/// four 10 ms steps with tank.a[2] set to the ramp's value at each end give, and not
+/// what the held input gives.
+#[test]
+fn ancf_sub_steps_follow_the_input_derivatives() {
+    let rate = 30.0;
+    let lateral = real("tank.a[2]");
+    let mut ramp = initialized(FIDELITY_ANCF, LATERAL_MESH);
+    ramp.set_input_derivatives(&[lateral], &[1], &[rate]).unwrap();
+    ramp.do_step(0.0, 0.04).unwrap();
+    let mut steps = initialized(FIDELITY_ANCF, LATERAL_MESH);
+    for k in 0..4 {
+        steps.set_real(&[lateral], &[rate * 0.01 * (k + 1) as f64]).unwrap();
+        steps.do_step(0.01 * k as f64, 0.01).unwrap();
+    }
+    let mut held = initialized(FIDELITY_ANCF, LATERAL_MESH);
+    held.set_real(&[lateral], &[rate * 0.04]).unwrap();
+    held.do_step(0.0, 0.04).unwrap();
+    let (fr, fs, fh) = (wrench(&mut ramp).0[1], wrench(&mut steps).0[1], wrench(&mut held).0[1]);
+    println!("40 ms under a lateral ramp: f_y {fr:.6} N (one step, derivatives), {fs:.6} N (four steps), {fh:.6} N (held at the end value)");
+    assert!((fr - fs).abs() < 1e-9 * fs.abs(), "{fr} vs {fs}");
+    assert!((fr - fh).abs() > 1e-3 * fs.abs(), "the held input gives the same: {fr} vs {fh}");
+}
