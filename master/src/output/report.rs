@@ -54,6 +54,8 @@ pub struct Report {
     pub jacobians: u64,
     pub extra_evaluations: u64,
     pub filtered_columns: u64,
+    /// Interface Newton switched from directional to finite-difference Jacobians.
+    pub directional_fallback: bool,
     pub halvings: u64,
     pub events: Vec<NonConvergence>,
     pub csv: Option<PathBuf>,
@@ -110,6 +112,13 @@ impl fmt::Display for Report {
                 f,
                 "  jacobians         {} built; {} columns filtered",
                 self.jacobians, self.filtered_columns
+            )?;
+        }
+        if self.directional_fallback {
+            writeln!(
+                f,
+                "  note              the FMUs' directional Jacobians kept failing to converge; \
+                 interface Newton switched to finite-difference re-steps"
             )?;
         }
         writeln!(f, "  halvings          {}", self.halvings)?;

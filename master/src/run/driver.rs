@@ -164,6 +164,7 @@ impl<'a> Runner<'a> {
         let s = self.acc.stats();
         (self.report.jacobians, self.report.extra_evaluations, self.report.filtered_columns) =
             (s.jacobians, s.extra_evaluations, s.filtered_columns);
+        self.report.directional_fallback = s.directional_fallback;
         Ok(())
     }
 

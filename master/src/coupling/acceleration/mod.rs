@@ -55,6 +55,8 @@ pub struct AccelerationStats {
     pub extra_evaluations: u64,
     /// History columns dropped by the filter as near-dependent (IQN-ILS).
     pub filtered_columns: u64,
+    /// Newton gave up on directional Jacobians and builds them by finite differences.
+    pub directional_fallback: bool,
 }
 
 /// A convergence accelerator (preCICE's `Acceleration`).

@@ -51,6 +51,13 @@ impl Default for NewtonParams {
     }
 }
 
+/// Consecutive fresh directional Jacobians that fail to contract before Newton gives
+/// up on them. One can be unlucky (a sharp change within the window); three in a row
+/// mean the FMUs' instantaneous feedthrough is not the window map's Jacobian (a stiff
+/// vehicle responds over a macro step through its suspension, docs/coupling.md), and
+/// finite-difference re-steps measure the map itself.
+const DIRECTIONAL_STRIKES: u32 = 3;
+
 pub struct Newton {
     params: NewtonParams,
     scale: Vec<f64>,
@@ -58,6 +65,10 @@ pub struct Newton {
     lu: Option<LU<f64, Dyn, Dyn>>,
     stale: bool,
     last_norm: Option<f64>,
+    /// The LU was built at the last iteration (its first use is the next one).
+    fresh: bool,
+    /// Fresh directional Jacobians in a row whose first step was slow.
+    strikes: u32,
     stats: AccelerationStats,
 }
 
@@ -69,6 +80,8 @@ impl Newton {
             lu: None,
             stale: true,
             last_norm: None,
+            fresh: false,
+            strikes: 0,
             stats: AccelerationStats::default(),
         }
     }
@@ -111,8 +124,16 @@ impl Newton {
         Ok(j)
     }
 
-    fn needs_jacobian(&self, norm: f64) -> bool {
+    fn needs_jacobian(&mut self, norm: f64) -> bool {
         let slow = self.last_norm.is_some_and(|last| norm > self.params.rebuild_rate * last);
+        if self.fresh && self.params.jacobian == JacobianSource::Directional {
+            self.strikes = if slow { self.strikes + 1 } else { 0 };
+            if self.strikes >= DIRECTIONAL_STRIKES {
+                self.params.jacobian = JacobianSource::FiniteDifference;
+                self.stats.directional_fallback = true;
+            }
+        }
+        self.fresh = false;
         self.lu.is_none() || self.stale || !self.params.reuse || slow
     }
 }
@@ -141,6 +162,7 @@ impl Acceleration for Newton {
             m -= DMatrix::identity(x.len(), x.len());
             self.lu = Some(m.lu());
             self.stale = false;
+            self.fresh = true;
         }
         let lu = self.lu.as_ref().expect("built above");
         let dx = lu
@@ -153,6 +175,7 @@ impl Acceleration for Newton {
 
     fn end_window(&mut self, converged: bool) {
         self.last_norm = None;
+        self.fresh = false;
         self.stale |= !converged;
     }
 

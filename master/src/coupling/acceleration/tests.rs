@@ -185,3 +185,42 @@ fn newton_rebuilds_a_jacobian_that_stopped_converging() {
     assert!(converged && err < 1e-8, "{k} iterations, err {err:e}");
     assert_eq!(acc.stats().jacobians, 2);
 }
+
+/// The map of a stiff vehicle over a macro step is not its instantaneous feedthrough:
+/// here the "directional" Jacobian is a third of the true one. Newton rebuilds it
+/// every iteration and contracts slowly; after three such fresh Jacobians in a row it
+/// switches to finite differences, then converges in a few iterations.
+#[test]
+fn newton_falls_back_to_differences_when_directional_jacobians_do_not_converge() {
+    struct Feedthrough(Linear);
+    impl FixedPointMap for Feedthrough {
+        fn evaluate(&mut self, x: &[f64]) -> Result<Vec<f64>, MapError> {
+            self.0.evaluate(x)
+        }
+        fn directional_jacobian(&mut self) -> Option<Result<DMatrix<f64>, MapError>> {
+            Some(Ok(&self.0.a / 3.0))
+        }
+    }
+    let mut acc = Newton::new(NewtonParams::default());
+    let mut map = Feedthrough(Linear::new(&NEGATIVE));
+    let n = NEGATIVE.len();
+    acc.initialize(&vec![1.0; n]);
+    let measure = RelativeMeasure::uniform(TOL, n);
+    let it = iterate(&mut acc, &mut map, &measure, vec![0.0; n], 60).unwrap();
+    let err = (DVector::from_row_slice(&it.x) - map.0.solution()).amax();
+    assert!(it.converged && err < 1e-8, "{} iterations, err {err:e}", it.iterations);
+    assert!(acc.stats().directional_fallback);
+    // A second window converges at once on the finite-difference Jacobian.
+    let again = iterate(&mut acc, &mut map, &measure, vec![0.0; n], 60).unwrap();
+    assert!(again.converged && again.iterations <= 3, "{} iterations", again.iterations);
+}
+
+/// A correct directional Jacobian is kept: no fallback.
+#[test]
+fn newton_keeps_exact_directional_jacobians() {
+    let mut acc = Newton::new(NewtonParams::default());
+    let mut map = Linear::new(&NEGATIVE);
+    let (_, err, converged) = solve(&mut acc, &mut map, 20);
+    assert!(converged && err < 1e-8);
+    assert!(!acc.stats().directional_fallback);
+}
