@@ -64,3 +64,36 @@ def test_ancf_box_settled_under_a_steady_acceleration(fmu_path):
     assert np.abs(force - [-MASS * a, 0.0, -weight]).max() < 1e-5 * weight
     # The centre of mass has moved back, against the acceleration.
     assert np.all(result["liquid.com[1]"] < -0.01)
+
+
+def test_ancf_truck_tank_carries_its_weight_and_a_lateral_load(fmu_path):
+    """The truck's cylinder tank (defaults: R 0.83 m, L 5.05 m, half full) with the
+    thesis's 48-element mesh, held by penalty contact. At rest it carries the rigid
+    liquid's weight (to the mesh volume's 6.6e-5). Under 0.05 g lateral, ramped over 1 s
+    and held for two periods of the first sloshing mode (1.6 s each), the liquid sloshes
+    about the rigid liquid's -m a: the mean lateral force over the hold is within 0.9 %, and
+    the liquid leans against the acceleration."""
+    start = {"fidelity": 2, "mesh.n[1]": 6, "mesh.n[2]": 4, "mesh.n[3]": 2, "solver.step": 0.01}
+    t = np.array([0.0, 0.2, 1.2, 4.4])
+    a = np.array([0.0, 0.0, 0.05 * G, 0.05 * G])
+    signal = np.array(list(zip(t, a)), dtype=[("time", float), ("tank.a[2]", float)])
+
+    def run(fidelity):
+        return fmpy.simulate_fmu(fmu_path, stop_time=4.4, output_interval=0.02, input=signal,
+                                 start_values=dict(start, fidelity=fidelity),
+                                 output=WRENCH + COM + OBSERVABLES)
+
+    rigid, ancf = run(1), run(2)
+    weight = -rigid["wrench.f[3]"][0]
+    weight_error = ancf["wrench.f[3]"][0] / -weight - 1
+    hold = ancf["time"] > 1.2 + 1e-9
+    mean = ancf["wrench.f[2]"][hold].mean()
+    load = rigid["wrench.f[2]"][-1]
+    print(f"ancf truck tank: weight error {weight_error:.1e}; lateral force over the hold "
+          f"{ancf['wrench.f[2]'][hold].min():.0f}..{ancf['wrench.f[2]'][hold].max():.0f} N, mean "
+          f"{mean:.1f} N vs -m a = {load:.1f} N; centre of mass y "
+          f"{ancf['liquid.com[2]'][hold].mean() * 100:.2f} cm; min det J {ancf['liquid.min_det_j'].min():.4f}")
+    assert abs(weight_error) < 7e-5
+    assert abs(mean / load - 1) < 0.009  # measured 0.85 %: two periods of a lightly damped slosh
+    assert ancf["liquid.com[2]"][hold].mean() < -0.01
+    assert ancf["liquid.min_det_j"].min() > 0.99
