@@ -1,19 +1,23 @@
 #!/usr/bin/env python3
-"""The truck's lane change with the rigid and the ANCF liquid side by side (thesis
-Figs. 2.20-2.21): tire normal and lateral forces and the liquid's lateral centre of
-mass, from the CSVs of
+"""A truck maneuver with the rigid and the ANCF liquid side by side, from the CSVs of
 
-    master run scenes/truck_lane_change_rigid_fluid.toml
-    master run scenes/truck_lane_change_ancf.toml
+    master run scenes/truck_<maneuver>_rigid_fluid.toml
+    master run scenes/truck_<maneuver>_ancf.toml
 
-    .venv/bin/python scripts/plot_truck_lane_change.py [--out docs/img/truck_lane_change.png]
+- lane_change (thesis Figs. 2.20-2.22): rear outer tire normal forces, a lateral tire
+  force, the liquid's lateral centre of mass;
+- braking (thesis Figs. 2.15-2.16): front and rear tire normal forces, the speed, the
+  liquid's longitudinal centre of mass (the ANCF braking scene is not committed yet:
+  the longitudinal slosh against the flat ends made it too slow, 2.7 s in 8 min).
+
+    .venv/bin/python scripts/plot_truck_maneuver.py lane_change [--out docs/img/truck_lane_change.png]
+    .venv/bin/python scripts/plot_truck_maneuver.py braking [--out docs/img/truck_braking.png]
 """
 
 import argparse
 import pathlib
 
 import matplotlib
-import numpy as np
 from fmpy.util import read_csv
 
 matplotlib.use("Agg")
@@ -21,40 +25,55 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 
+# Per maneuver: three (variable, label) panels drawn for both runs, then the liquid's
+# centre-of-mass component of the ANCF run, and the title.
+MANEUVERS = {
+    "lane_change": (
+        [("vehicle.tire.normal[3]", "F_z, rear left outer tire [kN]", 1e-3),
+         ("vehicle.tire.normal[6]", "F_z, rear right outer tire [kN]", 1e-3),
+         ("vehicle.tire.lateral[3]", "F_y, rear left outer tire [kN]", 1e-3)],
+        ("fluid.liquid.com[2]", "ANCF liquid: lateral centre of mass [cm]"),
+        "Truck lane change, 3.7 m in 4 s at 55 mph",
+    ),
+    "braking": (
+        [("vehicle.tire.normal[1]", "F_z, front left tire [kN]", 1e-3),
+         ("vehicle.tire.normal[7]", "F_z, second drive axle, left outer tire [kN]", 1e-3),
+         ("vehicle.vehicle.speed", "speed [m/s]", 1.0)],
+        ("fluid.liquid.com[1]", "ANCF liquid: longitudinal centre of mass [cm]"),
+        "Truck braking from 55 to 20 mph",
+    ),
+}
+
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--rigid", default=str(ROOT / "out" / "truck_lane_change_rigid_fluid.csv"))
-    ap.add_argument("--ancf", default=str(ROOT / "out" / "truck_lane_change_ancf.csv"))
-    ap.add_argument("--out", default=str(ROOT / "docs" / "img" / "truck_lane_change.png"))
+    ap.add_argument("maneuver", choices=sorted(MANEUVERS))
+    ap.add_argument("--out")
     args = ap.parse_args()
-    rigid, ancf = read_csv(args.rigid), read_csv(args.ancf)
+    panels, (com_name, com_label), title = MANEUVERS[args.maneuver]
+    rigid = read_csv(str(ROOT / "out" / f"truck_{args.maneuver}_rigid_fluid.csv"))
+    ancf = read_csv(str(ROOT / "out" / f"truck_{args.maneuver}_ancf.csv"))
+    out = args.out or str(ROOT / "docs" / "img" / f"truck_{args.maneuver}.png")
     fig, ax = plt.subplots(2, 2, figsize=(11, 7), sharex=True)
-    panels = [
-        (ax[0, 0], "vehicle.tire.normal[3]", "F_z, rear left outer tire [kN]"),
-        (ax[0, 1], "vehicle.tire.normal[6]", "F_z, rear right outer tire [kN]"),
-        (ax[1, 0], "vehicle.tire.lateral[3]", "F_y, rear left outer tire [kN]"),
-    ]
-    for a, name, label in panels:
-        a.plot(rigid["time"], rigid[name] * 1e-3, "k--", label="rigid liquid")
-        a.plot(ancf["time"], ancf[name] * 1e-3, "b", label="ANCF liquid (48 elements)")
+    for a, (name, label, scale) in zip([ax[0, 0], ax[0, 1], ax[1, 0]], panels):
+        a.plot(rigid["time"], rigid[name] * scale, "k--", label="rigid liquid")
+        a.plot(ancf["time"], ancf[name] * scale, "b", label="ANCF liquid (48 elements)")
         a.set_ylabel(label)
         a.grid(True)
+        print(f"{name}: rigid {rigid[name].min():.5g}..{rigid[name].max():.5g}, "
+              f"ANCF {ancf[name].min():.5g}..{ancf[name].max():.5g}")
     ax[0, 0].legend()
-    com = ancf["fluid.liquid.com[2]"]
+    com = ancf[com_name]
     ax[1, 1].plot(ancf["time"], (com - com[0]) * 100, "b")
-    ax[1, 1].set_ylabel("ANCF liquid: lateral centre of mass [cm]")
+    ax[1, 1].set_ylabel(com_label)
     ax[1, 1].grid(True)
     for a in ax[1]:
         a.set_xlabel("time [s]")
-    fig.suptitle("Truck lane change, 3.7 m in 4 s at 55 mph, strongly coupled vehicle.fmu + fluid.fmu")
+    fig.suptitle(f"{title}, strongly coupled vehicle.fmu + fluid.fmu")
     fig.tight_layout()
-    fig.savefig(args.out, dpi=90)
-    for name in ("vehicle.tire.normal[3]", "vehicle.tire.normal[6]"):
-        print(f"{name}: rigid {rigid[name].min():.0f}..{rigid[name].max():.0f} N, "
-              f"ANCF {ancf[name].min():.0f}..{ancf[name].max():.0f} N")
-    print(f"ANCF lateral centre of mass {(com - com[0]).min() * 100:.2f}..{(com - com[0]).max() * 100:.2f} cm")
-    print(f"wrote {args.out}")
+    fig.savefig(out, dpi=90)
+    print(f"ANCF {com_name} from rest: {(com - com[0]).min() * 100:.2f}..{(com - com[0]).max() * 100:.2f} cm")
+    print(f"wrote {out}")
 
 
 if __name__ == "__main__":
