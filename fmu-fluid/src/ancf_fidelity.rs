@@ -139,12 +139,19 @@ pub struct AncfOutputs {
 
 impl AncfLiquid {
     /// The liquid settled to static equilibrium under `motion` (the initial tank
-    /// motion): first hydrostatic under the motion's gravity at rest, then by load steps
+    /// motion): first hydrostatic under the motion's gravity at rest in the motion's
+    /// orientation, then by load steps
     /// to `motion` if it is not at rest. Time starts at `t0`.
     pub fn settled(setup: AncfSetup, motion: TankMotion, t0: f64) -> Result<AncfLiquid, String> {
         let params = setup.integrator_params()?;
         let mut body = setup.body()?;
-        let rest = TankMotion { gravity: motion.gravity, ..TankMotion::default() };
+        // At rest in the tank's own orientation: the liquid settles under gravity as the
+        // tank frame sees it (a tank placed tilted in the world settles tilted).
+        let rest = TankMotion {
+            gravity: motion.gravity,
+            orientation: motion.orientation,
+            ..TankMotion::default()
+        };
         body.set_motion(rest);
         let mut q = body.reference_coordinates();
         let settle_params = setup.settle_params();

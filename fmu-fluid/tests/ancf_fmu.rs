@@ -243,3 +243,70 @@ fn ancf_sub_steps_follow_the_input_derivatives() {
     assert!((fr - fs).abs() < 1e-9 * fs.abs(), "{fr} vs {fs}");
     assert!((fr - fh).abs() > 1e-3 * fs.abs(), "the held input gives the same: {fr} vs {fh}");
 }
+
+/// Frame invariance (issue 3): the same tank-frame motion with the whole world turned
+/// by R (the tank's orientation, its acceleration, angular velocity and acceleration,
+/// and gravity all rotated; the tank also placed and moving elsewhere) gives the same
+/// tank-frame response (centre of mass, kinetic energy) and the wrench turned by R.
+///
+/// Regression: the first run failed at initialization. The hydrostatic settle put the
+/// tank level in the world, so a tank placed tilted settled under a tilted gravity
+/// (the tank frame saw it at 0.3 rad) and did not converge.
+#[test]
+fn ancf_response_is_frame_invariant() {
+    use nalgebra::{UnitQuaternion, Vector3};
+    let rot = UnitQuaternion::from_axis_angle(&Vector3::z_axis(), 0.7)
+        * UnitQuaternion::from_axis_angle(&Vector3::x_axis(), 0.3);
+    let set_vector = |i: &mut Instance<FluidModel>, prefix: &str, v: Vector3<f64>| {
+        i.set_real(&vector(prefix), v.as_slice()).unwrap();
+    };
+    let (a, w, dw, g) = (
+        Vector3::new(0.4, 1.5, 0.0),
+        Vector3::new(0.0, 0.0, 0.2),
+        Vector3::new(0.0, 0.0, 0.5),
+        Vector3::new(0.0, 0.0, -G),
+    );
+    let make = |turn: UnitQuaternion<f64>, shift: Vector3<f64>| {
+        let mut i = configured(FIDELITY_ANCF, SHAPE_BOX, LATERAL_MESH);
+        set_vector(&mut i, "gravity", turn * g);
+        let q = turn.quaternion();
+        let q_vrs: Vec<u32> = (1..=4).map(|k| real(&format!("tank.q[{k}]"))).collect();
+        i.set_real(&q_vrs, &[q.w, q.i, q.j, q.k]).unwrap();
+        set_vector(&mut i, "tank.r", shift);
+        set_vector(&mut i, "tank.v", turn * Vector3::new(20.0, 0.0, 0.0));
+        i.exit_initialization_mode().expect("initializes");
+        set_vector(&mut i, "tank.a", turn * a);
+        set_vector(&mut i, "tank.w", turn * w);
+        set_vector(&mut i, "tank.dw", turn * dw);
+        for n in 0..20 {
+            i.do_step(n as f64 * 0.01, 0.01).unwrap();
+        }
+        i
+    };
+    let mut plain = make(UnitQuaternion::identity(), Vector3::zeros());
+    let mut turned = make(rot, Vector3::new(120.0, -40.0, 3.0));
+    let (fp, tp) = wrench(&mut plain);
+    let (ft, tt) = wrench(&mut turned);
+    let (fp, tp) = (rot * Vector3::from(fp), rot * Vector3::from(tp));
+    let (ft, tt) = (Vector3::from(ft), Vector3::from(tt));
+    let com = |i: &mut Instance<FluidModel>| {
+        let mut c = [0.0; 3];
+        i.get_real(&vector("liquid.com"), &mut c).unwrap();
+        Vector3::from(c)
+    };
+    let (cp, ct) = (com(&mut plain), com(&mut turned));
+    let scale = MASS * G;
+    let errors = [
+        (ft - fp).norm() / scale,
+        (tt - tp).norm() / scale,
+        (ct - cp).norm(),
+        (output(&mut turned, "liquid.kinetic_energy")
+            - output(&mut plain, "liquid.kinetic_energy"))
+        .abs(),
+    ];
+    println!("frame invariance after 0.2 s: |F − R F₀|/W {:.1e}, |T − R T₀|/(W·1 m) {:.1e}, |c − c₀| {:.1e} m, |ΔE_k| {:.1e} J (E_k {:.3} J)",
+        errors[0], errors[1], errors[2], errors[3], output(&mut plain, "liquid.kinetic_energy"));
+    assert!(output(&mut plain, "liquid.kinetic_energy") > 1e-3, "the liquid must move");
+    // Reached 5.1e-12 (force), 4.2e-13, 1.5e-16 m, 3.4e-13 J: rounding.
+    assert!(errors.iter().all(|e| *e < 1e-11), "{errors:?}");
+}
