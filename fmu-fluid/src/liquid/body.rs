@@ -241,7 +241,7 @@ impl LiquidBody {
     }
 
     /// Loads the point into the global scratch vectors.
-    fn load(&mut self, x: &Point) -> Result<(), LiquidError> {
+    pub(super) fn load(&mut self, x: &Point) -> Result<(), LiquidError> {
         let n = self.dofs.free_count();
         for (what, len) in [("q", x.q.len()), ("v", x.v.len()), ("vdot", x.vdot.len())] {
             if len != n {
@@ -264,7 +264,7 @@ impl LiquidBody {
     }
 
     /// r = M_s ⊗ (ë + 2ω̃ė + (α̃+ω̃ω̃)e) − m̂ ⊗ b, in one sparse pass.
-    fn inertial_residual(&mut self) {
+    pub(super) fn inertial_residual(&mut self) {
         let loads = self.motion.frame_loads();
         let w = &mut self.work;
         for i in 0..w.z.len() / 3 {
@@ -378,6 +378,11 @@ impl LiquidBody {
         let mut t = Triplets::new(self.dofs.free_count());
         self.assemble(x, &mut t)?;
         Ok(t)
+    }
+
+    /// Global coordinates and residual of the last evaluation (the scratch).
+    pub(super) fn last_evaluation(&self) -> (&[f64], &[f64]) {
+        (&self.work.e, &self.work.r)
     }
 
     /// The liquid's wrench on the tank at `x` (see [`super::wrench`]): the reaction of

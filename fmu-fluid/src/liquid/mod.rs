@@ -15,6 +15,8 @@
 //! - [`settle`], [`settle_ramped`]: static equilibrium (hydrostatic, or under a
 //!   steady acceleration reached by load steps).
 //! - [`observe`]: volume, smallest det J, centre of mass, kinetic energy.
+//! - [`reaction`]: the wrench from the liquid's momentum balance and its mass
+//!   coupling with the tank, for a monolithic solve with the vehicle.
 //! - [`TankMesh`]: curved meshes of the liquid in a partly filled cylinder or
 //!   ellipsoidal-headed tank (the thesis truck and rail-car meshes).
 
@@ -29,6 +31,7 @@ mod mesh;
 mod motion;
 pub mod observe;
 mod params;
+pub mod reaction;
 mod statics;
 mod tank_mesh;
 mod walls;
