@@ -4,7 +4,7 @@
 use super::body::quat;
 use super::expr::NL;
 use super::model::Multibody;
-use super::quat::{e_mat, et_lin};
+use super::quat::et_lin;
 use crate::system::{Block, Blocks, ModelError, Point, System};
 use crate::tangent::{Pattern, Tangent};
 use nalgebra::Matrix4;
@@ -45,16 +45,13 @@ impl Multibody {
             let o = 7 * i;
             let (q, v, a) = (&x.q[o..o + 7], &x.v[o..o + 7], &x.vdot[o..o + 7]);
             body.inertial(q, v, a, &mut r[o..o + 7]);
-            let load = &self.loads[i];
             let p = quat(q);
-            let f = self.gravity * body.mass + load.force;
-            let mut qp = e_mat(&p).transpose() * load.torque * 2.0;
+            let load = self.load_force(super::model::BodyId(i), x.q);
             for k in 0..3 {
-                r[o + k] -= f[k];
-                qp += load.forms[k] * p * (2.0 * load.force[k]);
+                r[o + k] -= self.gravity[k] * body.mass + load[k];
             }
             for k in 0..4 {
-                r[o + 3 + k] += 2.0 * x.lambda[i] * p[k] - qp[k];
+                r[o + 3 + k] += 2.0 * x.lambda[i] * p[k] - load[3 + k];
             }
         }
     }

@@ -1,12 +1,12 @@
 //! [`Multibody`]: bodies, constraint rows, spring-dampers and loads, and the
 //! bookkeeping from element-local (two-slot) indices to global ones.
 
-use super::body::Body;
+use super::body::{quat, Body};
 use super::element::Element;
 use super::expr::{Anchor, V14};
-use super::quat::rotation_forms;
+use super::quat::{e_mat, rotation_forms};
 use super::spring::SpringDamper;
-use nalgebra::{Matrix4, Vector3, Vector4};
+use nalgebra::{Matrix4, SMatrix, SVector, Vector3, Vector4};
 
 /// Index of a body in its [`Multibody`]; [`GROUND`] is the fixed world.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -115,6 +115,30 @@ impl Multibody {
             rotation_forms(&point)
         };
         self.loads[body.0] = Load { force, torque, point, forms };
+    }
+
+    /// The generalized force (r rows, then p rows) of the load of `body` at
+    /// coordinates `q`, per unit component of the wrench (f, n), at the load's current
+    /// point: the 7 × 6 map the residual applies, linear in the wrench. A model that
+    /// couples a load to other unknowns differentiates with it.
+    pub fn load_map(&self, body: BodyId, q: &[f64]) -> SMatrix<f64, 7, 6> {
+        let p = quat(&q[7 * body.0..7 * body.0 + 7]);
+        let forms = &self.loads[body.0].forms;
+        let torque = e_mat(&p).transpose() * 2.0;
+        let mut g = SMatrix::<f64, 7, 6>::zeros();
+        for k in 0..3 {
+            g[(k, k)] = 1.0;
+            g.fixed_view_mut::<4, 1>(3, k).copy_from(&(forms[k] * p * 2.0));
+            g.fixed_view_mut::<4, 1>(3, 3 + k).copy_from(&torque.column(k));
+        }
+        g
+    }
+
+    /// The generalized force of the load of `body` at `q` (see [`Multibody::load_map`]).
+    pub(crate) fn load_force(&self, body: BodyId, q: &[f64]) -> SVector<f64, 7> {
+        let load = &self.loads[body.0];
+        let w = SVector::<f64, 6>::from_iterator(load.force.iter().chain(&load.torque).copied());
+        self.load_map(body, q) * w
     }
 
     /// Global coordinate of local index `l` of an element on `slots`.
