@@ -157,7 +157,7 @@ impl AncfLiquid {
         let settle_params = setup.settle_params();
         settle(&mut body, &mut q, &settle_params)
             .map_err(|e| format!("ancf: hydrostatic settle failed: {e}"))?;
-        if motion != rest {
+        if !at_rest(&motion, &rest) {
             // The tolerance of the steady-acceleration test (1e-7 of the load): the
             // default 1e-10 is not reached on a tilted 4 × 1 × 2 surface (measured:
             // 1.1e-6 N after 200 iterations against 4.9e-7 N), while 1e-7 of the weight
@@ -207,6 +207,30 @@ impl AncfLiquid {
         &self.setup
     }
 
+    /// The liquid body, at the tank motion last set (a monolithic solve with a vehicle
+    /// builds its system from a clone of it).
+    pub fn body(&self) -> &LiquidBody {
+        &self.body
+    }
+
+    /// The integrator state: free coordinates, velocities, accelerations.
+    pub fn state(&self) -> &State {
+        &self.state
+    }
+
+    /// The integrator parameters of the setup.
+    pub fn integrator_params(&self) -> &Params {
+        &self.params
+    }
+
+    /// Puts the liquid at `state` under `motion`, after a solve outside
+    /// [`AncfLiquid::advance`] moved it; [`AncfLiquid::outputs`] then shows it.
+    pub fn set_state(&mut self, state: &State, motion: TankMotion) {
+        self.state.clone_from(state);
+        self.body.set_motion(motion);
+        self.integrator = None;
+    }
+
     /// Advances from the communication point `t` to `t_end` in even sub-steps of at
     /// most the nominal step, the tank's motion at each sub-step's end from
     /// `motion_at(τ)`, τ the time into the step (the inputs' polynomial when the master
@@ -251,6 +275,17 @@ impl AncfLiquid {
             .map_err(|e| format!("ancf observation: {e}"))?;
         Ok(AncfOutputs { wrench: wrench.world, observation })
     }
+}
+
+/// Whether `motion` loads the liquid as `rest` does, to 1e-9 of gravity: a vehicle
+/// model's reference pose reports accelerations of 1e-13 m/s², which must not start
+/// the load-stepped settle (on coarse meshes it then stalls at its tolerance).
+fn at_rest(motion: &TankMotion, rest: &TankMotion) -> bool {
+    let (m, r) = (motion.frame_loads(), rest.frame_loads());
+    let g = rest.gravity.norm().max(1.0);
+    // The transport term scales with the liquid's extent: take 10 m as a bound.
+    let load = (m.specific_force - r.specific_force).norm() + 10.0 * m.transport.norm();
+    load <= 1e-9 * g
 }
 
 /// Why [`AncfLiquid::advance`] failed.

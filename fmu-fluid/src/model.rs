@@ -287,6 +287,18 @@ impl FluidModel {
         Ok(())
     }
 
+    /// The continuum liquid after initialization (fidelity ancf), for a solve outside
+    /// the FMU: the master's monolithic mode.
+    pub fn ancf_liquid_mut(&mut self) -> Option<&mut AncfLiquid> {
+        self.ancf.as_mut()
+    }
+
+    /// The outputs of the continuum liquid's current state into `values` (after its
+    /// state was set through [`FluidModel::ancf_liquid_mut`]).
+    pub fn write_liquid_outputs(&mut self, values: &mut Values) -> Result<(), ModelError> {
+        self.write_ancf_outputs(values)
+    }
+
     fn refuse_ancf_derivatives(&self) -> Result<(), ModelError> {
         if self.config()?.ancf.is_some() {
             return Err(ModelError::Invalid(ANCF_NO_DERIVATIVES.into()));
