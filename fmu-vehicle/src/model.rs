@@ -20,6 +20,7 @@ use fmi2::slave::{
 use crate::variables::{self, VEHICLE_SPRING_TANK, VEHICLE_TRUCK};
 use ports::{invalid, ports};
 use spring_tank::SpringTankRun;
+pub use truck::TruckParts;
 use truck::TruckRun;
 
 /// A configured vehicle in motion.
@@ -73,6 +74,27 @@ impl VehicleModel {
 
     fn run_mut(&mut self) -> Result<&mut Run, ModelError> {
         self.run.as_mut().ok_or_else(|| invalid("model used before configuration"))
+    }
+
+    /// The truck's parts after initialization, for a solve outside the FMU (the
+    /// master's monolithic mode); None for another vehicle or before configuration.
+    pub fn truck_parts(&self) -> Option<TruckParts> {
+        match &self.run {
+            Some(Run::Truck(r)) => Some(r.parts()),
+            _ => None,
+        }
+    }
+
+    /// The truck's outputs at `state` (on the maneuver's clock) into `values`.
+    pub fn write_truck_outputs(
+        &mut self,
+        state: &dynamics::State,
+        values: &mut Values,
+    ) -> Result<(), ModelError> {
+        match &mut self.run {
+            Some(Run::Truck(r)) => r.write_outputs_at(state, values),
+            _ => Err(invalid("write_truck_outputs: the vehicle is not the truck")),
+        }
     }
 }
 

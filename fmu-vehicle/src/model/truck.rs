@@ -39,6 +39,20 @@ const SEED_NORM: f64 = 1e4;
 /// (~1e-12 relative) below 1e-5 of the second derivatives.
 const TRAJECTORY_STEP: f64 = 1e-3;
 
+/// What a solve outside the FMU needs of the truck (the master's monolithic mode).
+#[derive(Debug)]
+pub struct TruckParts {
+    /// The truck with the FMU's parameters and maneuver, no wrench applied.
+    pub truck: Truck,
+    /// The tank frame's origin from the sprung mass's centre of mass, in its frame \[m\];
+    /// the frame's axes are the sprung mass's. The wrench acts there.
+    pub tank_offset: Vector3<f64>,
+    /// q, v, v̇ on the maneuver's clock (t = 0 at the first step).
+    pub state: State,
+    /// The integrator parameters of the FMU (solver.step, solver.rho_inf, tolerances).
+    pub solver: dynamics::Params,
+}
+
 /// The truck in motion. Not cloned with it: the assembled multibody (rebuilt from the
 /// parameters on first use, which is cheap) and the integrator's factors.
 #[derive(Debug)]
@@ -245,6 +259,27 @@ impl TruckRun {
             )));
         }
         Ok(())
+    }
+
+    /// The truck (no wrench applied), its tank frame and its state, for a solve outside
+    /// the FMU.
+    pub(super) fn parts(&self) -> TruckParts {
+        TruckParts {
+            truck: self.build(),
+            tank_offset: self.tank_offset,
+            state: self.state.clone(),
+            solver: *self.solver.params(),
+        }
+    }
+
+    /// Writes the outputs at `state` (on the maneuver's clock), which becomes the state.
+    pub(super) fn write_outputs_at(
+        &mut self,
+        state: &State,
+        values: &mut Values,
+    ) -> Result<(), ModelError> {
+        self.state.clone_from(state);
+        self.write_outputs(values)
     }
 
     /// Motion of the tank frame (origin `tank_offset` on the sprung mass, axes the
