@@ -6,9 +6,11 @@
 //! - [`scene`]: the scene file, checked against the FMUs before anything runs.
 //! - [`run`]: instantiation, initialization, the macro-step loop.
 //! - [`coupling`]: the interface iterations, free of FMI (accelerators, measures).
+//! - [`monolithic`]: our two models as one system, the reference of a coupled run.
 //! - [`output`]: the CSV, the progress bar, the report.
 
 pub mod coupling;
+pub mod monolithic;
 pub mod output;
 pub mod run;
 pub mod scene;

@@ -26,6 +26,10 @@ enum Command {
         /// Turns the FMUs' logging on and forwards every record.
         #[arg(long, short)]
         verbose: bool,
+        /// Runs the scene's models as one system (`scheme = "monolithic"`): the
+        /// reference of the coupled run.
+        #[arg(long)]
+        monolithic: bool,
     },
     /// Checks a scene and its FMUs without simulating.
     Check { scene: PathBuf },
@@ -34,7 +38,9 @@ enum Command {
 fn main() -> ExitCode {
     match Cli::parse().command {
         Command::Check { scene } => check(&scene),
-        Command::Run { scene, csv, quiet, verbose } => run(&scene, csv, !quiet, verbose),
+        Command::Run { scene, csv, quiet, verbose, monolithic } => {
+            run(&scene, csv, !quiet, verbose, monolithic)
+        }
     }
 }
 
@@ -63,11 +69,20 @@ fn check(scene: &std::path::Path) -> ExitCode {
     }
 }
 
-fn run(scene: &std::path::Path, csv: Option<PathBuf>, progress: bool, verbose: bool) -> ExitCode {
-    let plan = match master::load(scene) {
+fn run(
+    scene: &std::path::Path,
+    csv: Option<PathBuf>,
+    progress: bool,
+    verbose: bool,
+    monolithic: bool,
+) -> ExitCode {
+    let mut plan = match master::load(scene) {
         Ok(p) => p,
         Err(e) => return fail(e),
     };
+    if monolithic {
+        plan.coupling.scheme = master::scene::file::Scheme::Monolithic;
+    }
     let opts = master::Options { csv, progress, verbose, keep_rows: false };
     let out = master::run(&plan, &opts);
     for w in &out.warnings {

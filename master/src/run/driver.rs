@@ -58,6 +58,10 @@ pub fn run(plan: &Plan, opts: &Options) -> Outcome {
         }
     };
     out.warnings = checked.warnings.clone();
+    if plan.coupling.scheme == Scheme::Monolithic {
+        let mono = crate::monolithic::run(plan, opts);
+        return Outcome { warnings: out.warnings, ..mono };
+    }
     match Runner::new(plan, &checked, opts) {
         Ok(mut r) => {
             let result = r.run();
@@ -278,6 +282,6 @@ impl<'a> Runner<'a> {
 }
 
 /// Macro steps from start to stop (the last one shorter if step does not divide).
-fn steps(plan: &Plan) -> u64 {
+pub fn steps(plan: &Plan) -> u64 {
     ((plan.stop - plan.start) / plan.step - 1e-9).ceil().max(1.0) as u64
 }

@@ -10,7 +10,7 @@ mod topology;
 mod window;
 
 pub use check::{check, Checked};
-pub use driver::{run, Options, Outcome};
+pub use driver::{run, steps, Options, Outcome};
 pub use topology::{Derivative, Feed, Source, Topology};
 
 use fmi2::import::ImportError;
@@ -37,6 +37,8 @@ pub enum RunError {
     Initialization { iterations: usize, measure: f64 },
     #[error("{0}")]
     NotConverged(NonConvergence),
+    #[error("monolithic mode: {0}")]
+    Monolithic(String),
     #[error("cannot write {path}: {source}")]
     Csv { path: std::path::PathBuf, source: std::io::Error },
 }

@@ -17,7 +17,7 @@
 //! step = 0.01                            # macro step
 //!
 //! [coupling]
-//! scheme = "strong"                      # "jacobi" | "gauss-seidel" | "strong"
+//! scheme = "strong"                      # "jacobi" | "gauss-seidel" | "strong" | "monolithic"
 //! acceleration = "iqn-ils"               # "none" | "aitken" | "iqn-ils" | "newton"
 //!
 //! [output]
@@ -106,6 +106,9 @@ pub enum Scheme {
     /// Each macro step iterated to convergence by rollback (fmi2Get/SetFMUstate).
     #[default]
     Strong,
+    /// No co-simulation: our two models solved as one system (the reference; see
+    /// `crate::monolithic`).
+    Monolithic,
 }
 
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Deserialize)]

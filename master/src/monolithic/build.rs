@@ -1,0 +1,186 @@
+//! From a plan to the monolithic system: our two models built in-process from the
+//! scene's parameters, initialized the way the FMUs are, and joined at the tank port.
+//!
+//! Both models come from their FMU's model type ([`FluidModel`], [`VehicleModel`]),
+//! configured with the same value arrays an FMU instance holds. So the parameters
+//! mean exactly what they mean in the FMUs, and the outputs are written by the same
+//! code. Initialization follows the coupled run's: the truck's tank motion at rest
+//! goes to the liquid, which settles. The liquid's weight goes back to the truck,
+//! whose reference pose takes it as its static load.
+
+use dynamics::{Coupled, Landing, NewtonParams, Params, State, System};
+use fluid::liquid::LiquidBody;
+use fluid::FluidModel;
+use fmi2::slave::{Model, ModelError, Values};
+use vehicle::VehicleModel;
+
+use super::link::{Carrier, TankLink};
+use crate::scene::{Plan, Value};
+
+/// The liquid and the truck as one system.
+pub type Joined = Coupled<LiquidBody, Carrier, TankLink>;
+
+/// One of our models as the scene configured it.
+pub struct Side<M> {
+    /// Index of its participant in the plan.
+    pub participant: usize,
+    pub model: M,
+    /// Its variable values, as its FMU would hold them.
+    pub values: Values,
+}
+
+/// The monolithic system, its start state and the models that write the outputs.
+pub struct Monolithic {
+    pub system: Joined,
+    /// On the maneuver's clock (0 at the scene's start).
+    pub state: State,
+    pub params: Params,
+    pub fluid: Side<FluidModel>,
+    pub vehicle: Side<VehicleModel>,
+}
+
+/// The port variables the monolithic link replaces, vehicle → fluid and back.
+const MOTION_PORTS: [(&str, usize); 6] =
+    [("tank.r", 3), ("tank.q", 4), ("tank.v", 3), ("tank.w", 3), ("tank.a", 3), ("tank.dw", 3)];
+const WRENCH_PORTS: [(&str, usize); 2] = [("wrench.f", 3), ("wrench.t", 3)];
+
+fn model_error(what: &str) -> impl Fn(ModelError) -> String + '_ {
+    move |e| format!("{what}: {e}")
+}
+
+/// The start values of model `M` with the participant's parameters set.
+fn configured_values<M: Model>(plan: &Plan, participant: usize) -> Result<Values, String> {
+    let mut values = Values::start(&M::info().variables);
+    for p in &plan.participants[participant].parameters {
+        let i = p.vr as usize;
+        match &p.value {
+            Value::Real(x) => values.real[i] = *x,
+            Value::Integer(n) => values.integer[i] = *n,
+            Value::Boolean(b) => values.boolean[i] = *b,
+            Value::String(_) => return Err(format!("{}: string parameters are not ours", p.name)),
+        }
+    }
+    Ok(values)
+}
+
+/// Copies the Real variables `ports` (vector names and lengths) from one table to another.
+fn copy_ports<A: Model, B: Model>(ports: &[(&str, usize)], from: &Values, to: &mut Values) {
+    let (ta, tb) = (&A::info().variables, &B::info().variables);
+    for &(name, n) in ports {
+        for i in 1..=n {
+            let full = format!("{name}[{i}]");
+            to.real[tb.real_vr(&full) as usize] = from.real[ta.real_vr(&full) as usize];
+        }
+    }
+}
+
+/// Which participant runs which of our models, by GUID.
+fn find_ours(plan: &Plan) -> Result<(usize, usize), String> {
+    let (mut fluid, mut vehicle) = (None, None);
+    for (i, p) in plan.participants.iter().enumerate() {
+        let guid = &p.fmu.description().guid;
+        if *guid == FluidModel::info().guid {
+            fluid = Some(i);
+        } else if *guid == VehicleModel::info().guid {
+            vehicle = Some(i);
+        } else {
+            return Err(format!(
+                "FMU {} (model {:?}) is not this build's fluid.fmu or vehicle.fmu: the \
+                 monolithic mode links our models as Rust libraries, so it runs only scenes of \
+                 our two FMUs (rebuild them with scripts/build-fmus if they are ours)",
+                p.name,
+                p.fmu.description().model_name
+            ));
+        }
+    }
+    match (fluid, vehicle) {
+        (Some(f), Some(v)) if plan.participants.len() == 2 => Ok((f, v)),
+        _ => Err("the monolithic mode needs exactly one fluid.fmu and one vehicle.fmu".into()),
+    }
+}
+
+impl Monolithic {
+    /// Builds and initializes the system of `plan` (see the module doc).
+    pub fn new(plan: &Plan) -> Result<Monolithic, String> {
+        let (fi, vi) = find_ours(plan)?;
+        let mut vv = configured_values::<VehicleModel>(plan, vi)?;
+        let mut fv = configured_values::<FluidModel>(plan, fi)?;
+        let mut vehicle = VehicleModel::new(&vv);
+        vehicle.configure(&vv).map_err(model_error("vehicle"))?;
+        vehicle.calculate(&mut vv).map_err(model_error("vehicle"))?;
+        if vehicle.truck_parts().is_none() {
+            return Err("the monolithic mode couples the liquid to vehicle = truck".into());
+        }
+        copy_ports::<VehicleModel, FluidModel>(&MOTION_PORTS, &vv, &mut fv);
+        let mut fluid = FluidModel::new(&fv);
+        fluid.configure(&fv).map_err(model_error("fluid"))?;
+        fluid.calculate(&mut fv).map_err(model_error("fluid"))?;
+        let Some(liquid) = fluid.ancf_liquid_mut() else {
+            return Err("the monolithic mode needs fluid fidelity = ancf: a rigid liquid is the \
+                        truck's payload (vehicle payload.mass, payload.inertia, payload.offset)"
+                .into());
+        };
+        let (body, liquid_state) = (liquid.body().clone(), liquid.state().clone());
+        let liquid_params = *liquid.integrator_params();
+        // The truck again, its reference pose under the settled liquid's weight.
+        copy_ports::<FluidModel, VehicleModel>(&WRENCH_PORTS, &fv, &mut vv);
+        vehicle.configure(&vv).map_err(model_error("vehicle"))?;
+        vehicle.calculate(&mut vv).map_err(model_error("vehicle"))?;
+        let parts = vehicle.truck_parts().expect("checked above");
+        let gravity = body.motion().gravity;
+        let carrier = Carrier { truck: parts.truck, tank_offset: parts.tank_offset };
+        let system = Coupled::new(body, carrier, TankLink { gravity });
+        let state = joined_state(&system, &liquid_state, &parts.state);
+        let params = joined_params(&liquid_params, &parts.solver, plan.step);
+        Ok(Monolithic {
+            system,
+            state,
+            params,
+            fluid: Side { participant: fi, model: fluid, values: fv },
+            vehicle: Side { participant: vi, model: vehicle, values: vv },
+        })
+    }
+
+    /// The liquid's and the truck's parts of the joined state `s`.
+    pub fn split(&self, s: &State) -> (State, State) {
+        let (nqa, nca) = (self.system.a.n_q(), self.system.a.n_c());
+        let ncb = self.system.b.n_c();
+        let part = |q: std::ops::Range<usize>, c: std::ops::Range<usize>| State {
+            q: s.q[q.clone()].to_vec(),
+            v: s.v[q.clone()].to_vec(),
+            vdot: s.vdot[q.clone()].to_vec(),
+            a: s.a[q].to_vec(),
+            lambda: s.lambda[c].to_vec(),
+            t: s.t,
+            h: s.h,
+            h_last: s.h_last,
+            easy_steps: s.easy_steps,
+        };
+        let n = s.q.len();
+        (part(0..nqa, 0..nca), part(nqa..n, nca..nca + ncb))
+    }
+}
+
+/// [liquid; truck] coordinates and velocities, accelerations to be made consistent.
+fn joined_state(system: &Joined, liquid: &State, truck: &State) -> State {
+    let q = [liquid.q.as_slice(), &truck.q].concat();
+    let v = [liquid.v.as_slice(), &truck.v].concat();
+    State::new(truck.t, &q, &v, system.n_c())
+}
+
+/// One time grid: the smaller of the two internal steps, dividing the macro step;
+/// the liquid's numerical damping; the truck's absolute position tolerance (its
+/// coordinates grow along the road), relative 1e-10 for the liquid's; Jacobian reuse,
+/// since nothing needs bitwise replay here.
+fn joined_params(liquid: &Params, truck: &Params, macro_step: f64) -> Params {
+    let h = liquid.h.min(truck.h).min(macro_step);
+    Params {
+        h,
+        h_min: h / 1024.0,
+        rho_inf: liquid.rho_inf,
+        reuse_jacobian: true,
+        landing: Landing::Even,
+        newton: NewtonParams { rtol: 1e-10, atol: truck.newton.atol, ..liquid.newton },
+        ..*liquid
+    }
+}
