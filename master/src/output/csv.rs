@@ -13,7 +13,7 @@ pub struct CsvWriter {
 
 impl CsvWriter {
     pub fn create(path: &Path, columns: &[String]) -> io::Result<CsvWriter> {
-        let mut out = BufWriter::new(File::create(path)?);
+        let mut out = BufWriter::new(create_file(path)?);
         let header: Vec<String> = std::iter::once("time")
             .chain(columns.iter().map(String::as_str))
             .map(|c| format!("\"{c}\""))
@@ -37,6 +37,15 @@ impl CsvWriter {
     pub fn flush(&mut self) -> io::Result<()> {
         self.out.flush()
     }
+}
+
+/// `path` created (truncated), and the folder it is in if missing: a scene that writes
+/// to `../out/` runs in a fresh clone, where `out/` is not kept.
+pub(super) fn create_file(path: &Path) -> io::Result<File> {
+    if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
+        std::fs::create_dir_all(dir)?;
+    }
+    File::create(path)
 }
 
 /// A number as fmpy 0.3.32 writes it (`str()` of a numpy float64, Python's `repr`): the
