@@ -294,3 +294,62 @@ fn derived_signals_are_checked() {
     assert_eq!((plan.derived.len(), plan.links.len()), (3, 3));
     master::check(&plan).unwrap_or_else(|e| panic!("{e}"));
 }
+
+#[test]
+fn plot_settings_are_checked() {
+    // Refused by `load`: before any FMU is instantiated.
+    let refused = |text: &str| {
+        let (_dir, path) = common::scene(text);
+        let e = master::load(&path).expect_err("the scene should be refused");
+        eprintln!("{e}");
+        e
+    };
+    for name in ["run.png", "run", "run.svg.txt"] {
+        let text = two_fluids(&format!("[output]\nplot = \"{name}\"\n"));
+        let e = refused(&text);
+        assert_at(&text, &e, "plot =", "output.plot", &[&format!("{name:?}"), "SVG", "`.svg`"]);
+    }
+    let text = two_fluids(
+        "[output]\nplot = \"run.svg\"\nplot_variables = [\"a.wrench.f[2]\",\n    \"a.wrench.g[2]\"]\n",
+    );
+    assert_at(
+        &text,
+        &refused(&text),
+        "a.wrench.g",
+        "output.plot_variables[2]",
+        &["no variable \"wrench.g[2]\" in FMU a"],
+    );
+    let text = two_fluids("[output]\nplot = \"run.svg\"\nplot_variables = [\"c.wrench.*\"]\n");
+    assert_at(
+        &text,
+        &refused(&text),
+        "c.wrench",
+        "output.plot_variables[1]",
+        &["no FMU named \"c\"", "a, b"],
+    );
+    let text = two_fluids("[output]\nplot = \"run.svg\"\nplot_variables = [\"wrench\"]\n");
+    assert_at(
+        &text,
+        &refused(&text),
+        "[\"wrench\"]",
+        "output.plot_variables[1]",
+        &["not `instance.variable`"],
+    );
+    let text = two_fluids("[output]\nplot_variables = [\"a.wrench.*\"]\n");
+    assert_at(&text, &refused(&text), "plot_variables", "output.plot_variables", &["no plot"]);
+    let text = two_fluids("[output]\nvariables = []\nplot = \"run.svg\"\n");
+    assert_at(&text, &refused(&text), "plot =", "output.plot", &["nothing to plot"]);
+    let text = two_fluids("[output]\nplots = \"run.svg\"\n");
+    assert_at(&text, &refused(&text), "plots", "output.plots", &["unknown field", "plot"]);
+    // Accepted: any case of `.svg`, the variables resolved as `variables` are, each once.
+    let text = two_fluids(
+        "[output]\nplot = \"out/Run.SVG\"\nplot_variables = [\"a.wrench.f*\", \"a.wrench.f[2]\"]\n",
+    );
+    let (dir, path) = common::scene(&text);
+    let plan = master::load(&path).unwrap_or_else(|e| panic!("{e}"));
+    let plot = plan.plot.expect("a plot");
+    assert_eq!(plot.path, dir.path().join("out/Run.SVG"));
+    let labels: Vec<&str> = plot.probes.iter().map(|p| p.label.as_str()).collect();
+    assert_eq!(labels, ["a.wrench.f[1]", "a.wrench.f[2]", "a.wrench.f[3]"]);
+    assert!(plot.probes.iter().all(|p| p.unit.as_deref() == Some("N")));
+}

@@ -23,6 +23,8 @@
 //! [output]
 //! csv = "out.csv"                        # relative to the scene file
 //! variables = ["vehicle.tank.r[2]", "fluid.wrench.*"]
+//! plot = "out.svg"                       # relative to the scene file; SVG only
+//! plot_variables = ["fluid.wrench.f[2]"] # default: `variables`
 //! ```
 
 use std::collections::BTreeMap;
@@ -176,4 +178,8 @@ pub struct Output {
     pub csv: Option<Spanned<String>>,
     /// Variables (`instance.name`, or groups with a trailing `*`); default: every output.
     pub variables: Option<Vec<Spanned<String>>>,
+    /// A plot of the run, one panel per variable (`.svg`), relative to the scene file.
+    pub plot: Option<Spanned<String>>,
+    /// The variables plotted, as `variables`; default: those of the CSV.
+    pub plot_variables: Option<Vec<Spanned<String>>>,
 }

@@ -8,8 +8,9 @@ use fmi2::import::Fmu;
 use super::connect::{links, Side};
 use super::derive::derived;
 use super::file::{FmuEntry, SceneFile};
+use super::output::{csv_probes, plot};
 use super::params::parameters;
-use super::plan::{Link, ParticipantSpec, Plan, Probe};
+use super::plan::{Link, ParticipantSpec, Plan};
 use super::{SceneError, Source};
 
 /// Reads and checks the scene file at `path` and loads its FMUs.
@@ -30,7 +31,8 @@ pub fn load(path: &Path) -> Result<Plan, SceneError> {
     let derived = derived(&src, &Side { names: &names, fmus: &fmus, derived: &[] }, &file.derive)?;
     let side = Side { names: &names, fmus: &fmus, derived: &derived };
     let links = links(&src, &side, &file.connect)?;
-    let probes = probes(&src, &side, &file)?;
+    let probes = csv_probes(&src, &side, &file.output)?;
+    let plot = plot(&src, &dir, &side, &file.output, &probes)?;
     let warnings = unconnected_inputs(&participants, &links);
     let (coupling_span, coupling) = match file.coupling {
         Some(c) => (Some(c.span()), c.into_inner()),
@@ -53,6 +55,7 @@ pub fn load(path: &Path) -> Result<Plan, SceneError> {
         coupling_span,
         order,
         csv: file.output.csv.map(|c| dir.join(c.get_ref())),
+        plot,
         warnings,
     })
 }
@@ -106,58 +109,6 @@ fn load_fmus(
         })?;
         let parameters = parameters(src, (i + 1, name), fmu.description(), &e.parameters)?;
         out.push(ParticipantSpec { name: name.clone(), fmu, parameters });
-    }
-    Ok(out)
-}
-
-/// `[output] variables`, or every output of every FMU.
-fn probes(src: &Source, side: &Side, file: &SceneFile) -> Result<Vec<Probe>, SceneError> {
-    let probe = |p: usize, v: &fmi2::description::ScalarVariable| Probe {
-        participant: p,
-        base: v.kind.base(),
-        vr: v.value_reference,
-        label: format!("{}.{}", side.names[p], v.name),
-        derived: side.derived.iter().position(|d| d.participant == p && std::ptr::eq(&d.var, v)),
-    };
-    // Per FMU, its variables then its derived signals.
-    let vars = |p: usize| {
-        let derived = side.derived.iter().filter(move |d| d.participant == p).map(|d| &d.var);
-        side.fmus[p].description().variables.iter().chain(derived)
-    };
-    let Some(patterns) = &file.output.variables else {
-        let all = (0..side.fmus.len()).flat_map(|p| {
-            vars(p).filter(|v| v.causality == Causality::Output).map(move |v| probe(p, v))
-        });
-        return Ok(all.collect());
-    };
-    let mut out = Vec::new();
-    for (k, pat) in patterns.iter().enumerate() {
-        let err = |m: String| src.error(pat.span(), &format!("output.variables[{}]", k + 1), m);
-        let Some((instance, name)) = pat.get_ref().split_once('.') else {
-            return Err(err(format!("{:?} is not `instance.variable`", pat.get_ref())));
-        };
-        let p = side
-            .names
-            .iter()
-            .position(|n| n == instance)
-            .ok_or_else(|| err(format!("no FMU named {instance:?}")))?;
-        let desc = side.fmus[p].description();
-        let matches: Vec<_> = match name.strip_suffix('*') {
-            Some(prefix) => vars(p).filter(|v| v.name.starts_with(prefix)).collect(),
-            None => vars(p).filter(|v| v.name == name).take(1).collect(),
-        };
-        if matches.is_empty() {
-            return Err(err(format!(
-                "no variable {name:?} in FMU {instance} (model {:?})",
-                desc.model_name
-            )));
-        }
-        out.extend(
-            matches
-                .into_iter()
-                .filter(|v| !matches!(v.kind, VariableType::String { .. }))
-                .map(|v| probe(p, v)),
-        );
     }
     Ok(out)
 }

@@ -6,9 +6,10 @@ mod derive;
 mod error;
 pub mod file;
 mod load;
+mod output;
 mod params;
 mod plan;
 
 pub use error::{SceneError, Source};
 pub use load::load;
-pub use plan::{Derived, Link, Parameter, ParticipantSpec, Plan, Port, Probe, Value};
+pub use plan::{Derived, Link, Parameter, ParticipantSpec, Plan, PlotSpec, Port, Probe, Value};

@@ -77,16 +77,26 @@ pub struct Link {
     pub nominal: f64,
 }
 
-/// A variable written to the CSV.
-#[derive(Clone, Debug)]
+/// A variable written to the CSV or plotted.
+#[derive(Clone, Debug, PartialEq)]
 pub struct Probe {
     pub participant: usize,
     pub base: BaseType,
     pub vr: u32,
     /// `instance.name`, the CSV column.
     pub label: String,
+    /// Its unit in the modelDescription (Real variables that declare one).
+    pub unit: Option<String>,
     /// A derived signal ([`Plan::derived`] index), not read from the FMU.
     pub derived: Option<usize>,
+}
+
+/// `[output] plot`: where the image goes and what it shows.
+#[derive(Clone, Debug)]
+pub struct PlotSpec {
+    pub path: PathBuf,
+    /// One panel each, top to bottom; none twice.
+    pub probes: Vec<Probe>,
 }
 
 #[derive(Debug)]
@@ -106,6 +116,7 @@ pub struct Plan {
     /// `coupling.order` resolved to participant indices.
     pub order: Option<Vec<usize>>,
     pub csv: Option<PathBuf>,
+    pub plot: Option<PlotSpec>,
     pub warnings: Vec<String>,
 }
 
