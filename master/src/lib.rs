@@ -6,7 +6,7 @@
 //! - [`scene`]: the scene file, checked against the FMUs before anything runs.
 //! - [`run`]: instantiation, initialization, the macro-step loop.
 //! - [`coupling`]: the interface iterations, free of FMI (accelerators, measures).
-//! - [`output`]: the CSV, the progress bar, the report.
+//! - [`output`]: the CSV, the plot, the progress bar, the report.
 
 pub mod coupling;
 pub mod output;

@@ -14,7 +14,7 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Command {
-    /// Runs a scene and writes its CSV and a report.
+    /// Runs a scene and writes its CSV, its plot and a report.
     Run {
         scene: PathBuf,
         /// Writes the results here instead of `[output] csv`.

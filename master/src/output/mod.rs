@@ -1,9 +1,12 @@
-//! What a run writes: the CSV (fmpy's layout), the progress bar and the final report.
+//! What a run writes: the CSV (fmpy's layout), the plot (SVG), the progress bar and the
+//! final report.
 
 mod csv;
+mod plot;
 mod progress;
 mod report;
 
 pub use csv::{format_value, CsvWriter};
+pub use plot::{render_svg, PlotWriter, Series};
 pub use progress::Progress;
 pub use report::{NonConvergence, Report};

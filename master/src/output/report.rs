@@ -59,6 +59,8 @@ pub struct Report {
     pub halvings: u64,
     pub events: Vec<NonConvergence>,
     pub csv: Option<PathBuf>,
+    /// Set once the plot is written.
+    pub plot: Option<PathBuf>,
 }
 
 impl Report {
@@ -128,6 +130,9 @@ impl fmt::Display for Report {
         }
         if let Some(csv) = &self.csv {
             writeln!(f, "  csv               {}", csv.display())?;
+        }
+        if let Some(plot) = &self.plot {
+            writeln!(f, "  plot              {}", plot.display())?;
         }
         Ok(())
     }

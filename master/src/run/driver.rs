@@ -1,5 +1,5 @@
 //! The macro-step loop: Jacobi and Gauss-Seidel steps, strongly coupled windows with
-//! rollback, halving on non-convergence, rows to the CSV, and the report.
+//! rollback, halving on non-convergence, rows to the CSV and the plot, and the report.
 
 use std::path::PathBuf;
 use std::time::Instant;
@@ -14,9 +14,9 @@ use super::window::{explicit_step, Mode, Values, Window};
 use super::{accelerator, fields, scale, RunError};
 use crate::coupling::acceleration::{Acceleration, AccelerationError};
 use crate::coupling::{iterate, Iteration, RelativeMeasure};
-use crate::output::{CsvWriter, NonConvergence, Progress, Report};
+use crate::output::{CsvWriter, NonConvergence, PlotWriter, Progress, Report, Series};
 use crate::scene::file::{Predictor, Scheme};
-use crate::scene::Plan;
+use crate::scene::{Plan, Probe};
 
 #[derive(Clone, Debug)]
 pub struct Options {
@@ -35,13 +35,14 @@ impl Default for Options {
     }
 }
 
-/// What a run did. On failure `error` says why, and the report and the CSV hold what
-/// was done until then.
+/// What a run did. On failure `error` says why, and the report, the CSV and the plot
+/// hold what was done until then.
 #[derive(Debug, Default)]
 pub struct Outcome {
     pub report: Report,
+    /// The CSV's columns.
     pub columns: Vec<String>,
-    /// `[t, values...]` per macro step, when `keep_rows`.
+    /// `[t, values...]` (the CSV's) per macro step, when `keep_rows`.
     pub rows: Vec<Vec<f64>>,
     pub warnings: Vec<String>,
     pub error: Option<RunError>,
@@ -66,9 +67,19 @@ pub fn run(plan: &Plan, opts: &Options) -> Outcome {
                     out.error = Some(RunError::Csv { path: csv.path().to_path_buf(), source: e });
                 }
             }
+            // Written once, from the rows recorded, whether the run completed or not.
+            if let Some(plot) = &mut r.plot {
+                match plot.finish() {
+                    Ok(()) => r.report.plot = Some(plot.path().to_path_buf()),
+                    Err(e) => {
+                        let path = plot.path().to_path_buf();
+                        out.error = out.error.or(Some(RunError::Plot { path, source: e }));
+                    }
+                }
+            }
             out.error = result.err().or(out.error);
             r.report.wall = clock.elapsed();
-            out.columns = r.recorder.columns.clone();
+            out.columns = r.recorder.columns[..r.csv_columns].to_vec();
             (out.report, out.rows) = (r.report, r.rows);
         }
         Err(e) => out.error = Some(e),
@@ -84,7 +95,10 @@ struct Runner<'a> {
     acc: Box<dyn Acceleration>,
     measure: RelativeMeasure,
     recorder: Recorder,
+    /// The first columns of the recorder's rows are the CSV's; the plot's follow.
+    csv_columns: usize,
     csv: Option<CsvWriter>,
+    plot: Option<PlotWriter>,
     keep_rows: bool,
     rows: Vec<Vec<f64>>,
     progress: Progress,
@@ -105,13 +119,29 @@ impl<'a> Runner<'a> {
         let values = initialize(&mut parts, topo, &measure, iterated)?;
         let mut acc = accelerator(c);
         acc.initialize(&scale(&measure, topo, &values.start));
-        let recorder = Recorder::new(&plan.probes);
+        let (probes, plotted) = sampled(plan);
+        let recorder = Recorder::new(&probes);
+        let csv_columns = plan.probes.len();
         let csv_path = opts.csv.clone().or_else(|| plan.csv.clone());
         let csv = match &csv_path {
             Some(p) => Some(
-                CsvWriter::create(p, &recorder.columns)
+                CsvWriter::create(p, &recorder.columns[..csv_columns])
                     .map_err(|e| RunError::Csv { path: p.clone(), source: e })?,
             ),
+            None => None,
+        };
+        let plot = match &plan.plot {
+            Some(spec) => {
+                let series = spec
+                    .probes
+                    .iter()
+                    .map(|p| Series { label: p.label.clone(), unit: p.unit.clone() })
+                    .collect();
+                Some(
+                    PlotWriter::create(&spec.path, series, plotted, (plan.start, plan.stop))
+                        .map_err(|e| RunError::Plot { path: spec.path.clone(), source: e })?,
+                )
+            }
             None => None,
         };
         let report = Report {
@@ -133,7 +163,9 @@ impl<'a> Runner<'a> {
             acc,
             measure,
             recorder,
+            csv_columns,
             csv,
+            plot,
             keep_rows: opts.keep_rows,
             rows: Vec::new(),
             progress,
@@ -266,12 +298,16 @@ impl<'a> Runner<'a> {
     fn record(&mut self, t: f64) -> Result<(), RunError> {
         let (topo, end) = (&self.checked.topo, &self.values.end);
         let row = self.recorder.sample(&self.parts, |k| end[topo.derived_source[k]])?;
+        let csv_row = &row[..self.csv_columns];
         if let Some(csv) = &mut self.csv {
-            csv.row(t, &row)
+            csv.row(t, csv_row)
                 .map_err(|e| RunError::Csv { path: csv.path().to_path_buf(), source: e })?;
         }
+        if let Some(plot) = &mut self.plot {
+            plot.row(t, &row);
+        }
         if self.keep_rows {
-            self.rows.push(std::iter::once(t).chain(row).collect());
+            self.rows.push(std::iter::once(t).chain(csv_row.iter().copied()).collect());
         }
         Ok(())
     }
@@ -280,4 +316,25 @@ impl<'a> Runner<'a> {
 /// Macro steps from start to stop (the last one shorter if step does not divide).
 fn steps(plan: &Plan) -> u64 {
     ((plan.stop - plan.start) / plan.step - 1e-9).ceil().max(1.0) as u64
+}
+
+/// What is sampled at each communication point: the CSV's variables, then the plotted
+/// ones not among them; and the column of each plotted one in that list.
+fn sampled(plan: &Plan) -> (Vec<Probe>, Vec<usize>) {
+    let mut probes = plan.probes.clone();
+    let Some(spec) = &plan.plot else {
+        return (probes, Vec::new());
+    };
+    let columns = spec
+        .probes
+        .iter()
+        .map(|p| match probes.iter().position(|q| q == p) {
+            Some(c) => c,
+            None => {
+                probes.push(p.clone());
+                probes.len() - 1
+            }
+        })
+        .collect();
+    (probes, columns)
 }

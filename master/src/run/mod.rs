@@ -39,6 +39,8 @@ pub enum RunError {
     NotConverged(NonConvergence),
     #[error("cannot write {path}: {source}")]
     Csv { path: std::path::PathBuf, source: std::io::Error },
+    #[error("cannot write the plot {path}: {source}")]
+    Plot { path: std::path::PathBuf, source: std::io::Error },
 }
 
 impl From<AccelerationError> for RunError {
