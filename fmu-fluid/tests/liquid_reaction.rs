@@ -122,9 +122,8 @@ fn coupling_rows_are_the_derivatives_of_wrench_and_residual() {
         let (wp, wm) = (w(&plus), w(&minus));
         let d_force = (wp.force - wm.force) / (2.0 * h);
         let d_torque = (wp.torque - wm.torque) / (2.0 * h);
-        worst_w = worst_w
-            .max((d_force + rows[k].force).norm())
-            .max((d_torque + rows[k].torque).norm());
+        worst_w =
+            worst_w.max((d_force + rows[k].force).norm()).max((d_torque + rows[k].torque).norm());
         scale = scale.max(rows[k].force.norm());
     }
     // ∂r_k/∂(a, α) in the world = (A force_k, A torque_k)ᵀ.
@@ -148,6 +147,8 @@ fn coupling_rows_are_the_derivatives_of_wrench_and_residual() {
             worst_r = worst_r.max((fd - world[axis % 3]).abs());
         }
     }
-    println!("coupling rows: ∂W/∂ë {worst_w:.1e}, ∂r/∂(a, α) {worst_r:.1e} (rows up to {scale:.1} kg)");
+    println!(
+        "coupling rows: ∂W/∂ë {worst_w:.1e}, ∂r/∂(a, α) {worst_r:.1e} (rows up to {scale:.1} kg)"
+    );
     assert!(worst_w < 2e-12 * scale && worst_r < 1e-12 * scale, "{worst_w} {worst_r}");
 }

@@ -7,7 +7,7 @@
 //! - [`run`]: instantiation, initialization, the macro-step loop.
 //! - [`coupling`]: the interface iterations, free of FMI (accelerators, measures).
 //! - [`monolithic`]: our two models as one system, the reference of a coupled run.
-//! - [`output`]: the CSV, the progress bar, the report.
+//! - [`output`]: the CSV, the plot, the progress bar, the report.
 
 pub mod coupling;
 pub mod monolithic;
