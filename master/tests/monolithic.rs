@@ -11,6 +11,8 @@ mod common;
 use dynamics::{check_tangent_at, Block, System};
 use master::monolithic::Monolithic;
 use master::scene::file::Scheme;
+use master::Outcome;
+use std::path::Path;
 
 /// The truck with the half-full tank on a coarse ANCF mesh, lane change starting at
 /// once, macro step `step`, until `stop`.
@@ -59,15 +61,31 @@ fn joined_tangent_has_the_exact_mass_coupling() {
     assert!(mass < 5e-6, "mass block error {mass:e}");
 }
 
-/// The rows of the scene run with `scheme`, at macro step `step`.
-fn rows(step: f64, stop: f64, scheme: Scheme) -> (Vec<String>, Vec<Vec<f64>>, f64) {
-    let (_dir, path) = common::scene(&truck_scene(step, stop));
+/// The rows of the scene run with `scheme` at macro step `step`, writing `csv` and
+/// comparing with `reference` if given.
+fn run(
+    step: f64,
+    stop: f64,
+    scheme: Scheme,
+    csv: Option<&Path>,
+    reference: Option<&Path>,
+) -> Outcome {
+    let mut text = truck_scene(step, stop);
+    if let Some(r) = reference {
+        text.push_str(&format!("reference = {r:?}\n"));
+    }
+    let (_dir, path) = common::scene(&text);
     let mut plan = master::load(&path).unwrap();
     plan.coupling.scheme = scheme;
-    let opts = master::Options { progress: false, keep_rows: true, ..Default::default() };
+    let opts = master::Options {
+        progress: false,
+        keep_rows: true,
+        csv: csv.map(Path::to_path_buf),
+        ..Default::default()
+    };
     let out = master::run(&plan, &opts);
     assert!(out.error.is_none(), "{scheme:?} at {step} s: {:?}", out.error);
-    (out.columns, out.rows, out.report.mean_iterations())
+    out
 }
 
 /// Largest difference of column `c` (1-based in the row, after time) over the rows at
@@ -86,22 +104,32 @@ fn relative_difference(a: &[Vec<f64>], reference: &[Vec<f64>], c: usize) -> f64 
 #[test]
 fn coupled_run_converges_to_the_monolithic_one() {
     let stop = 0.4;
-    let (columns, mono, newton) = rows(0.005, stop, Scheme::Monolithic);
-    println!("monolithic: {newton:.1} Newton iterations per 5 ms step");
-    let normal = 1 + columns.iter().position(|c| c == "vehicle.tire.normal[3]").unwrap();
-    let lateral = 1 + columns.iter().position(|c| c == "fluid.wrench.f[2]").unwrap();
+    let dir = tempfile::tempdir().unwrap();
+    let reference = dir.path().join("monolithic.csv");
+    let mono = run(0.005, stop, Scheme::Monolithic, Some(&reference), None);
+    println!("monolithic: {:.1} Newton iterations per 5 ms step", mono.report.mean_iterations());
+    let column = |name: &str| 1 + mono.columns.iter().position(|c| c == name).unwrap();
+    let (normal, lateral) = (column("vehicle.tire.normal[3]"), column("fluid.wrench.f[2]"));
     let mut errors = Vec::new();
     for step in [0.02, 0.01, 0.005] {
-        let (_, coupled, iterations) = rows(step, stop, Scheme::Strong);
+        let coupled = run(step, stop, Scheme::Strong, None, Some(&reference));
         let e = (
-            relative_difference(&coupled, &mono, normal),
-            relative_difference(&coupled, &mono, lateral),
+            relative_difference(&coupled.rows, &mono.rows, normal),
+            relative_difference(&coupled.rows, &mono.rows, lateral),
         );
         println!(
-            "H = {step}: {iterations:.2} iterations per step; tire normal force {:.2e}, \
+            "H = {step}: {:.2} iterations per step; tire normal force {:.2e}, \
              lateral wrench {:.2e} of their peaks off the monolithic run",
-            e.0, e.1
+            coupled.report.mean_iterations(),
+            e.0,
+            e.1
         );
+        // The report's comparison with the monolithic CSV says the same (its rows are
+        // written in full precision).
+        let (_, reported) = coupled.report.reference.as_ref().expect("a reference");
+        let tire = reported.iter().find(|c| c.name == "vehicle.tire.normal[3]").unwrap();
+        assert_eq!(tire.samples, coupled.rows.len());
+        assert!((tire.max / tire.peak - e.0).abs() <= 1e-12 * tire.peak, "{tire} vs {}", e.0);
         errors.push(e);
     }
     let order = |a: f64, b: f64| (a / b).log2();

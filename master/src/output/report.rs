@@ -61,6 +61,8 @@ pub struct Report {
     pub csv: Option<PathBuf>,
     /// Set once the plot is written.
     pub plot: Option<PathBuf>,
+    /// The reference run and each CSV column's error against it.
+    pub reference: Option<(PathBuf, Vec<super::ColumnError>)>,
 }
 
 impl Report {
@@ -130,6 +132,12 @@ impl fmt::Display for Report {
         }
         if let Some(csv) = &self.csv {
             writeln!(f, "  csv               {}", csv.display())?;
+        }
+        if let Some((path, errors)) = &self.reference {
+            writeln!(f, "  error against     {}", path.display())?;
+            for e in errors {
+                writeln!(f, "    {e}")?;
+            }
         }
         if let Some(plot) = &self.plot {
             writeln!(f, "  plot              {}", plot.display())?;

@@ -59,9 +59,11 @@ pub fn run(plan: &Plan, opts: &Options) -> Outcome {
         }
     };
     out.warnings = checked.warnings.clone();
+    // The comparison with a reference needs the rows.
+    let opts = &Options { keep_rows: opts.keep_rows || plan.reference.is_some(), ..opts.clone() };
     if plan.coupling.scheme == Scheme::Monolithic {
         let mono = crate::monolithic::run(plan, opts);
-        return Outcome { warnings: out.warnings, ..mono };
+        return with_reference(plan, Outcome { warnings: out.warnings, ..mono });
     }
     match Runner::new(plan, &checked, opts) {
         Ok(mut r) => {
@@ -87,6 +89,14 @@ pub fn run(plan: &Plan, opts: &Options) -> Outcome {
             (out.report, out.rows) = (r.report, r.rows);
         }
         Err(e) => out.error = Some(e),
+    }
+    with_reference(plan, out)
+}
+
+/// The report's errors against `[output] reference`, if the scene names one.
+fn with_reference(plan: &Plan, mut out: Outcome) -> Outcome {
+    if let Some(r) = &plan.reference {
+        out.report.reference = Some((r.path.clone(), r.compare(&out.columns, &out.rows)));
     }
     out
 }

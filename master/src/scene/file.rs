@@ -185,4 +185,7 @@ pub struct Output {
     pub plot: Option<Spanned<String>>,
     /// The variables plotted, as `variables`; default: those of the CSV.
     pub plot_variables: Option<Vec<Spanned<String>>>,
+    /// A reference run's CSV (the monolithic run of this scene, say), relative to the
+    /// scene file: the report gives each CSV column's error against it.
+    pub reference: Option<Spanned<String>>,
 }

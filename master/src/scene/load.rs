@@ -33,6 +33,7 @@ pub fn load(path: &Path) -> Result<Plan, SceneError> {
     let links = links(&src, &side, &file.connect)?;
     let probes = csv_probes(&src, &side, &file.output)?;
     let plot = plot(&src, &dir, &side, &file.output, &probes)?;
+    let reference = reference(&src, &dir, &file.output)?;
     let warnings = unconnected_inputs(&participants, &links);
     let (coupling_span, coupling) = match file.coupling {
         Some(c) => (Some(c.span()), c.into_inner()),
@@ -56,8 +57,22 @@ pub fn load(path: &Path) -> Result<Plan, SceneError> {
         order,
         csv: file.output.csv.map(|c| dir.join(c.get_ref())),
         plot,
+        reference,
         warnings,
     })
+}
+
+/// `[output] reference`, read now so that a bad file stops the scene before it runs.
+fn reference(
+    src: &Source,
+    dir: &Path,
+    out: &super::file::Output,
+) -> Result<Option<crate::output::Reference>, SceneError> {
+    let Some(r) = &out.reference else { return Ok(None) };
+    let path = dir.join(r.get_ref());
+    crate::output::Reference::read(&path)
+        .map(Some)
+        .map_err(|m| src.error(r.span(), "output.reference", format!("{}: {m}", path.display())))
 }
 
 fn simulation(src: &Source, file: &SceneFile) -> Result<(f64, f64, f64), SceneError> {

@@ -117,6 +117,8 @@ pub struct Plan {
     pub order: Option<Vec<usize>>,
     pub csv: Option<PathBuf>,
     pub plot: Option<PlotSpec>,
+    /// `[output] reference`, read.
+    pub reference: Option<crate::output::Reference>,
     pub warnings: Vec<String>,
 }
 
