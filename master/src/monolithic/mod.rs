@@ -20,9 +20,9 @@ use dynamics::GeneralizedAlpha;
 pub use build::Monolithic;
 pub use link::{liquid_motion, Carrier, TankLink};
 
-use crate::output::{CsvWriter, Progress, Report};
-use crate::run::{steps, Options, Outcome, RunError};
-use crate::scene::Plan;
+use crate::output::{CsvWriter, PlotWriter, Progress, Report};
+use crate::run::{finish_plot, sampling, steps, Options, Outcome, RunError};
+use crate::scene::{Plan, Probe};
 
 /// Runs `plan` monolithically (see the module doc).
 pub fn run(plan: &Plan, opts: &Options) -> Outcome {
@@ -41,11 +41,15 @@ pub fn run(plan: &Plan, opts: &Options) -> Outcome {
         csv: csv_path.clone(),
         ..Report::default()
     };
-    let result = Runner::new(plan, opts, csv_path).and_then(|mut r| {
-        let result = r.run(&mut out);
-        r.finish().and(result)
-    });
-    out.error = result.err();
+    match Runner::new(plan, opts, csv_path) {
+        Ok(mut r) => {
+            let result = r.run(&mut out);
+            out.error = r.flush().err();
+            finish_plot(&mut r.plot, &mut out.report, &mut out.error);
+            out.error = result.err().or(out.error.take());
+        }
+        Err(e) => out.error = Some(e),
+    }
     out.report.wall = clock.elapsed();
     out
 }
@@ -68,7 +72,8 @@ fn check_links(plan: &Plan) -> Result<(), String> {
             ));
         }
     }
-    if plan.probes.iter().any(|p| p.derived.is_some()) {
+    let plotted = plan.plot.iter().flat_map(|spec| &spec.probes);
+    if plan.probes.iter().chain(plotted).any(|p| p.derived.is_some()) {
         return Err("derived signals ([[derive]]) are not computed in the monolithic mode".into());
     }
     Ok(())
@@ -78,7 +83,10 @@ struct Runner<'a> {
     plan: &'a Plan,
     mono: Monolithic,
     integrator: GeneralizedAlpha,
+    /// The CSV's probes first (`plan.probes`), then those only plotted.
+    probes: Vec<Probe>,
     csv: Option<CsvWriter>,
+    plot: Option<PlotWriter>,
     keep_rows: bool,
     progress: Progress,
 }
@@ -95,6 +103,7 @@ impl<'a> Runner<'a> {
         let mut integrator = GeneralizedAlpha::new(&mono.system, mono.params).map_err(fail)?;
         integrator.initialize(&mut mono.system, &mut mono.state).map_err(fail)?;
         let columns: Vec<String> = plan.probes.iter().map(|p| p.label.clone()).collect();
+        let (probes, plot) = sampling(plan)?;
         let csv = match &csv_path {
             Some(p) => Some(
                 CsvWriter::create(p, &columns)
@@ -103,7 +112,8 @@ impl<'a> Runner<'a> {
             None => None,
         };
         let progress = Progress::new(steps(plan), opts.progress);
-        Ok(Runner { plan, mono, integrator, csv, keep_rows: opts.keep_rows, progress })
+        let keep_rows = opts.keep_rows;
+        Ok(Runner { plan, mono, integrator, probes, csv, plot, keep_rows, progress })
     }
 
     fn run(&mut self, out: &mut Outcome) -> Result<(), RunError> {
@@ -134,12 +144,16 @@ impl<'a> Runner<'a> {
     /// The outputs at the current state, written by the models' own code.
     fn record(&mut self, t: f64, out: &mut Outcome) -> Result<(), RunError> {
         let row = self.sample().map_err(RunError::Monolithic)?;
+        let csv_row = &row[..self.plan.probes.len()];
         if let Some(csv) = &mut self.csv {
-            csv.row(t, &row)
+            csv.row(t, csv_row)
                 .map_err(|e| RunError::Csv { path: csv.path().to_path_buf(), source: e })?;
         }
+        if let Some(plot) = &mut self.plot {
+            plot.row(t, &row);
+        }
         if self.keep_rows {
-            out.rows.push(std::iter::once(t).chain(row).collect());
+            out.rows.push(std::iter::once(t).chain(csv_row.iter().copied()).collect());
         }
         Ok(())
     }
@@ -153,7 +167,7 @@ impl<'a> Runner<'a> {
         let ancf = m.fluid.model.ancf_liquid_mut().expect("checked by Monolithic::new");
         ancf.set_state(&liquid, motion);
         m.fluid.model.write_liquid_outputs(&mut m.fluid.values).map_err(text)?;
-        let row = self.plan.probes.iter().map(|p| {
+        let row = self.probes.iter().map(|p| {
             let values = if p.participant == m.fluid.participant {
                 &m.fluid.values
             } else {
@@ -170,7 +184,7 @@ impl<'a> Runner<'a> {
         Ok(row.collect())
     }
 
-    fn finish(&mut self) -> Result<(), RunError> {
+    fn flush(&mut self) -> Result<(), RunError> {
         if let Some(csv) = &mut self.csv {
             csv.flush().map_err(|e| RunError::Csv { path: csv.path().to_path_buf(), source: e })?;
         }

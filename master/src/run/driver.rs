@@ -73,16 +73,7 @@ pub fn run(plan: &Plan, opts: &Options) -> Outcome {
                     out.error = Some(RunError::Csv { path: csv.path().to_path_buf(), source: e });
                 }
             }
-            // Written once, from the rows recorded, whether the run completed or not.
-            if let Some(plot) = &mut r.plot {
-                match plot.finish() {
-                    Ok(()) => r.report.plot = Some(plot.path().to_path_buf()),
-                    Err(e) => {
-                        let path = plot.path().to_path_buf();
-                        out.error = out.error.or(Some(RunError::Plot { path, source: e }));
-                    }
-                }
-            }
+            finish_plot(&mut r.plot, &mut r.report, &mut out.error);
             out.error = result.err().or(out.error);
             r.report.wall = clock.elapsed();
             out.columns = r.recorder.columns[..r.csv_columns].to_vec();
@@ -91,6 +82,38 @@ pub fn run(plan: &Plan, opts: &Options) -> Outcome {
         Err(e) => out.error = Some(e),
     }
     with_reference(plan, out)
+}
+
+/// The probes sampled at each output time (the CSV's, then those only plotted) and
+/// the plot's writer, created now so that a bad path fails before the first step.
+pub(crate) fn sampling(plan: &Plan) -> Result<(Vec<Probe>, Option<PlotWriter>), RunError> {
+    let (probes, plotted) = sampled(plan);
+    let Some(spec) = &plan.plot else { return Ok((probes, None)) };
+    let series = spec
+        .probes
+        .iter()
+        .map(|p| Series { label: p.label.clone(), unit: p.unit.clone() })
+        .collect();
+    let plot = PlotWriter::create(&spec.path, series, plotted, (plan.start, plan.stop))
+        .map_err(|e| RunError::Plot { path: spec.path.clone(), source: e })?;
+    Ok((probes, Some(plot)))
+}
+
+/// Writes the plot once, from the rows recorded, whether the run completed or not;
+/// the report learns where, and a failure joins `error` unless there is one.
+pub(crate) fn finish_plot(
+    plot: &mut Option<PlotWriter>,
+    report: &mut Report,
+    error: &mut Option<RunError>,
+) {
+    let Some(plot) = plot else { return };
+    match plot.finish() {
+        Ok(()) => report.plot = Some(plot.path().to_path_buf()),
+        Err(e) => {
+            let path = plot.path().to_path_buf();
+            *error = error.take().or(Some(RunError::Plot { path, source: e }));
+        }
+    }
 }
 
 /// The report's errors against `[output] reference`, if the scene names one.
@@ -133,7 +156,7 @@ impl<'a> Runner<'a> {
         let values = initialize(&mut parts, topo, &measure, iterated)?;
         let mut acc = accelerator(c);
         acc.initialize(&scale(&measure, topo, &values.start));
-        let (probes, plotted) = sampled(plan);
+        let (probes, plot) = sampling(plan)?;
         let recorder = Recorder::new(&probes);
         let csv_columns = plan.probes.len();
         let csv_path = opts.csv.clone().or_else(|| plan.csv.clone());
@@ -142,20 +165,6 @@ impl<'a> Runner<'a> {
                 CsvWriter::create(p, &recorder.columns[..csv_columns])
                     .map_err(|e| RunError::Csv { path: p.clone(), source: e })?,
             ),
-            None => None,
-        };
-        let plot = match &plan.plot {
-            Some(spec) => {
-                let series = spec
-                    .probes
-                    .iter()
-                    .map(|p| Series { label: p.label.clone(), unit: p.unit.clone() })
-                    .collect();
-                Some(
-                    PlotWriter::create(&spec.path, series, plotted, (plan.start, plan.stop))
-                        .map_err(|e| RunError::Plot { path: spec.path.clone(), source: e })?,
-                )
-            }
             None => None,
         };
         let report = Report {

@@ -10,6 +10,7 @@ mod topology;
 mod window;
 
 pub use check::{check, Checked};
+pub(crate) use driver::{finish_plot, sampling};
 pub use driver::{run, steps, Options, Outcome};
 pub use topology::{Derivative, Feed, Source, Topology};
 
