@@ -7,7 +7,11 @@ the ANCF wrench beside the rigid one and the centre of mass (issue 3's figure).
 
 The path is a cycloidal lane change, y(t) = Y (s - sin(2 pi s) / (2 pi)), s = t / T, whose
 lateral velocity and acceleration are zero at both ends; the tank heading follows the path
-tangent, so the tank yaws with the truck.
+tangent, so the tank yaws with the truck. With --repeat N the tank makes N lane changes one
+after the other, alternately out and back (a hard case for the ANCF liquid: it prints the
+smallest det J, the largest volume error and kinetic energy, and --plot-observables draws
+them). A run that fails (fmi2Discard) still writes and summarizes what it reached, and
+exits 1.
 """
 
 import argparse
@@ -22,10 +26,13 @@ from fmpy.util import write_csv
 
 MPH = 0.44704  # m/s
 FIDELITY = {"rigid": 1, "ancf": 2}  # fluid.fmu's Fidelity enumeration
+WRENCH = ["wrench.f[1]", "wrench.f[2]", "wrench.f[3]", "wrench.t[1]", "wrench.t[2]", "wrench.t[3]"]
+OBSERVABLES = ["liquid.min_det_j", "liquid.volume_error", "liquid.kinetic_energy"]
 
 
-def lane_change(t, speed, offset, duration, start):
-    """Tank-frame kinematics (world frame) on the lane-change path at times t."""
+def lateral(t, offset, duration, start):
+    """The lateral position y(t) of one cycloidal lane change by `offset` in `duration`
+    from `start`, and its first three time derivatives."""
     s = np.clip((t - start) / duration, 0.0, 1.0)
     inside = ((t >= start) & (t <= start + duration)).astype(float)
     k = 2.0 * math.pi / duration
@@ -33,6 +40,17 @@ def lane_change(t, speed, offset, duration, start):
     dy = inside * offset / duration * (1.0 - np.cos(2.0 * math.pi * s))
     ddy = inside * offset / duration * k * np.sin(2.0 * math.pi * s)
     dddy = inside * offset / duration * k * k * np.cos(2.0 * math.pi * s)
+    return y, dy, ddy, dddy
+
+
+def lane_change(t, speed, offset, duration, start, repeat=1):
+    """Tank-frame kinematics (world frame) at times t on `repeat` lane changes one after
+    the other from `start`, alternately by +offset and back by -offset (repeat = 1: the
+    thesis's single lane change)."""
+    path = np.zeros((4,) + np.shape(t))
+    for k in range(repeat):
+        path += (-1) ** k * np.array(lateral(t, offset, duration, start + k * duration))
+    y, dy, ddy, dddy = path
     # Heading psi = atan(dy / V) and its rates.
     r, dr, ddr = dy / speed, ddy / speed, dddy / speed
     psi = np.arctan(r)
@@ -49,6 +67,11 @@ def lane_change(t, speed, offset, duration, start):
     }
 
 
+def signal(t, motion):
+    """The kinematics `motion` at times t as fmpy's input: a structured array."""
+    return np.array(list(zip(t, *motion.values())), dtype=[("time", float)] + [(n, float) for n in motion])
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--fmu", default="target/fmu/fluid.fmu")
@@ -56,33 +79,43 @@ def main():
     parser.add_argument("--speed-mph", type=float, default=55.0)
     parser.add_argument("--offset", type=float, default=3.7, help="lateral offset [m]")
     parser.add_argument("--duration", type=float, default=4.0, help="lane-change time [s]")
+    parser.add_argument("--repeat", type=int, default=1,
+                        help="lane changes one after the other, alternately out and back")
     parser.add_argument("--stop", type=float, default=8.0, help="end of the run [s]")
     parser.add_argument("--step", type=float, default=0.005, help="communication step [s]")
     parser.add_argument("--fidelity", choices=["rigid", "ancf"], default="rigid")
     parser.add_argument("--solver-step", type=float, default=0.01, help="ancf internal step [s]")
     parser.add_argument("--plot", help="with --fidelity ancf: write a PNG of ancf beside rigid")
+    parser.add_argument("--plot-observables",
+                        help="with --fidelity ancf: write a PNG of the force, energy, det J and volume")
     args = parser.parse_args()
     if args.fidelity == "ancf" and args.out == parser.get_default("out"):
         args.out = "out/lane_change_ancf.csv"
 
     speed = args.speed_mph * MPH
     t = np.arange(0.0, args.stop + args.step / 2, args.step / 10)
-    motion = lane_change(t, speed, args.offset, args.duration, start=1.0)
-    signal = np.array(list(zip(t, *motion.values())), dtype=[("time", float)] + [(n, float) for n in motion])
-    outputs = ["wrench.f[1]", "wrench.f[2]", "wrench.f[3]", "wrench.t[1]", "wrench.t[2]", "wrench.t[3]",
-               "liquid.com[1]", "liquid.com[2]", "liquid.com[3]"]
+    motion = signal(t, lane_change(t, speed, args.offset, args.duration, start=1.0, repeat=args.repeat))
+    outputs = WRENCH + ["liquid.com[1]", "liquid.com[2]", "liquid.com[3]"]
+    if args.fidelity == "ancf":
+        outputs += OBSERVABLES
 
-    def run(fidelity):
+    def run(fidelity, progress=None):
         start = {"fidelity": FIDELITY[fidelity]}
         if fidelity == "ancf":
             start.update({"mesh.n[1]": 6, "mesh.n[2]": 4, "mesh.n[3]": 2, "solver.step": args.solver_step})
         # Inputs are held over each step (fmpy 0.3 can pass input derivatives for at most
         # nine inputs, and this scene has nineteen), so keep the step small.
-        return simulate_fmu(args.fmu, stop_time=args.stop, output_interval=args.step, input=signal,
-                            output=outputs, start_values=start)
+        return simulate_fmu(args.fmu, stop_time=args.stop, output_interval=args.step, input=motion,
+                            output=outputs, start_values=start, step_finished=progress)
 
+    progress = Progress()
     clock = time.perf_counter()
-    result = run(args.fidelity)
+    try:
+        result, failure = run(args.fidelity, progress), None
+    except Exception as e:  # fmi2Discard or fmi2Error: what was reached is still a result
+        if progress.recorder is None:
+            raise
+        result, failure = progress.recorder.result(), e
     wall = time.perf_counter() - clock
     out = pathlib.Path(args.out)
     out.parent.mkdir(parents=True, exist_ok=True)
@@ -91,18 +124,59 @@ def main():
     mass = -result["wrench.f[3]"][0] / 9.81
     peak_lateral = np.abs(result["wrench.f[2]"]).max()
     peak_accel = 2.0 * math.pi * args.offset / args.duration ** 2
-    print(f"lane change {args.offset} m in {args.duration} s at {args.speed_mph} mph, "
-          f"{args.fidelity} liquid: {args.stop} s in {wall:.1f} s wall")
+    reached = result["time"][-1]
+    print(f"{args.repeat} lane change(s) {args.offset} m in {args.duration} s at {args.speed_mph} mph, "
+          f"{args.fidelity} liquid: {reached:g} of {args.stop:g} s in {wall:.1f} s wall "
+          f"(real-time factor {reached / wall:.3f})")
+    if failure is not None:
+        print(f"  FAILED after t = {reached:g} s: {failure}")
     print(f"  liquid mass {mass:.1f} kg; peak lateral force on the tank {peak_lateral / 1e3:.2f} kN "
           f"(m a_max = {mass * peak_accel / 1e3:.2f} kN at a_max = {peak_accel:.3f} m/s2)")
     print(f"  peak roll torque {np.abs(result['wrench.t[1]']).max() / 1e3:.2f} kN.m")
     if args.fidelity == "ancf":
         com = result["liquid.com[2]"]
         print(f"  lateral centre of mass {com.min() * 100:.2f} .. {com.max() * 100:.2f} cm (tank frame)")
+        observables(result, args)
     print(f"  wrote {out} ({len(result)} rows)")
     if args.plot:
         plot(args.plot, run("rigid"), result, args)
-    return 0
+    if args.plot_observables:
+        plot_observables(args.plot_observables, result, args)
+    return 0 if failure is None else 1
+
+
+class Progress:
+    """fmpy's step_finished callback: keeps the recorder (so that a failed run still has
+    its results) and prints the simulated time every 5 s of it."""
+
+    def __init__(self):
+        self.recorder, self.clock, self.shown = None, time.perf_counter(), 0
+
+    def __call__(self, t, recorder):
+        self.recorder = recorder
+        if t >= self.shown + 5.0 - 1e-9:
+            self.shown = round(t)
+            print(f"  t = {t:.2f} s after {time.perf_counter() - self.clock:.0f} s wall", flush=True)
+        return True
+
+
+def observables(result, args):
+    """The liquid's health (inverted elements, volume, energy) and the wrench's peaks."""
+    t = result["time"]
+    det = result["liquid.min_det_j"]
+    energy = result["liquid.kinetic_energy"]
+    volume = np.abs(result["liquid.volume_error"])
+    print(f"  smallest det J {det.min():.4f} (t = {t[det.argmin()]:.2f} s); "
+          f"largest |volume error| {volume.max():.2e} (t = {t[volume.argmax()]:.2f} s)")
+    print(f"  largest kinetic energy relative to the tank {energy.max():.1f} J (t = {t[energy.argmax()]:.2f} s)")
+    for k in range(args.repeat):
+        start = 1.0 + k * args.duration
+        window = (t >= start) & (t < start + args.duration)
+        if args.repeat > 1 and window.any():
+            print(f"    lane change {k + 1} from {start:g} s: kinetic energy up to {energy[window].max():.1f} J, "
+                  f"det J down to {det[window].min():.4f}")
+    peaks = ", ".join(f"{n} {np.abs(result[n]).max() / 1e3:.2f}" for n in WRENCH)
+    print(f"  wrench peaks |.| (kN, kN.m): {peaks}")
 
 
 def plot(path, rigid, ancf, args):
@@ -131,6 +205,31 @@ def plot(path, rigid, ancf, args):
         a.set_xlabel("time [s]")
     fig.suptitle(f"Truck tank, half full, lane change {args.offset} m in {args.duration} s at "
                  f"{args.speed_mph:g} mph (prescribed motion)")
+    fig.tight_layout()
+    pathlib.Path(path).parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path, dpi=90)
+    print(f"  wrote {path}")
+
+
+def plot_observables(path, ancf, args):
+    """What says whether a long ANCF run stayed healthy: the lateral force, the kinetic
+    energy relative to the tank, the smallest det J and the volume error over time."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(4, 1, figsize=(11, 9), sharex=True)
+    t = ancf["time"]
+    for a, name, scale, label in [(ax[0], "wrench.f[2]", 1e-3, "lateral force [kN]"),
+                                  (ax[1], "liquid.kinetic_energy", 1.0, "kinetic energy [J]"),
+                                  (ax[2], "liquid.min_det_j", 1.0, "smallest det J"),
+                                  (ax[3], "liquid.volume_error", 1.0, "volume error")]:
+        a.plot(t, ancf[name] * scale, "b", lw=0.8)
+        a.set_ylabel(label)
+        a.grid(True)
+    ax[-1].set_xlabel("time [s]")
+    fig.suptitle(f"Truck tank, half full, ANCF liquid (48 elements): {args.repeat} lane changes of "
+                 f"{args.offset} m in {args.duration} s back and forth at {args.speed_mph:g} mph")
     fig.tight_layout()
     pathlib.Path(path).parent.mkdir(parents=True, exist_ok=True)
     fig.savefig(path, dpi=90)
