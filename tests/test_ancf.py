@@ -1,12 +1,22 @@
 """fluid.fmu with fidelity = ancf through fmpy: a half-full 1 m box of water meshed by
 2 x 1 x 1 ANCF elements, at rest. The FMU validates clean, simulates, and its settled
-wrench is the weight of the liquid (what the rigid fidelity returns) to 1e-6."""
+wrench is the weight of the liquid (what the rigid fidelity returns) to 1e-6. The truck
+tank under a lateral load, and through the prescribed lane change read from a CSV against
+the same liquid driven through the crate's Rust API."""
+
+import subprocess
+import sys
+import time
 
 import fmpy
 import numpy as np
+from fmpy.util import read_csv, write_csv
 from fmpy.validation import validate_fmu
 
-from harness import COM, WRENCH
+from harness import COM, ROOT, WRENCH
+
+sys.path.insert(0, str(ROOT / "scripts"))
+from lane_change import MPH, lane_change, signal  # noqa: E402
 
 G = 9.81
 SIDE, FILL = 1.0, 0.5
@@ -96,4 +106,56 @@ def test_ancf_truck_tank_carries_its_weight_and_a_lateral_load(fmu_path):
     assert abs(weight_error) < 7e-5
     assert abs(mean / load - 1) < 0.009  # measured 0.85 %: two periods of a lightly damped slosh
     assert ancf["liquid.com[2]"][hold].mean() < -0.01
+    assert ancf["liquid.min_det_j"].min() > 0.99
+
+
+def test_ancf_lane_change_from_a_csv_agrees_with_the_rust_run(fmu_path, tmp_path):
+    """The thesis's lane change (3.7 m in 4 s at 55 mph from t = 1 s, scripts/lane_change.py)
+    written to a CSV on a 3 ms grid, which is off the 10 ms communication points so that the
+    inputs are interpolated. fmpy simulates fluid.fmu (ancf, the half-full truck tank, the
+    thesis's 48-element mesh, 10 ms internal steps) with the CSV read by fmpy.util.read_csv;
+    fmu-fluid/examples/prescribed_motion.rs drives AncfLiquid directly from the same CSV,
+    sampled as fmpy samples it (linear interpolation at each communication point, held over
+    the step). From 0.9 s, just before the lateral motion, to 2.9 s, past the peak lateral
+    acceleration at 2 s. Same inputs to the bit and the same code: every output agrees
+    exactly (measured: a difference of 0 in all twelve); the bound is rounding on the scale
+    of each output. The two runs go at once: 33 s of wall time on 2 cores (about 20 s
+    each alone)."""
+    motion_csv, rust_csv = tmp_path / "lane_change.csv", tmp_path / "rust.csv"
+    t = np.arange(0.0, 3.0, 0.003)
+    write_csv(str(motion_csv), signal(t, lane_change(t, 55.0 * MPH, 3.7, 4.0, start=1.0)))
+    start, stop, interval = 0.9, 2.9, 0.01
+    outputs = WRENCH + COM + OBSERVABLES
+    clock = time.perf_counter()
+    rust = subprocess.Popen(
+        ["cargo", "run", "--release", "--locked", "-q", "-p", "fmu-fluid", "--features", "export",
+         "--example", "prescribed_motion", "--", str(motion_csv), str(rust_csv),
+         "--start", str(start), "--stop", str(stop), "--interval", str(interval),
+         "--mesh", "6,4,2", "--solver-step", "0.01"],
+        cwd=ROOT, stderr=subprocess.PIPE, text=True)
+    try:
+        ancf = fmpy.simulate_fmu(
+            fmu_path, start_time=start, stop_time=stop, output_interval=interval,
+            input=read_csv(str(motion_csv)), output=outputs,
+            start_values={"fidelity": 2, "mesh.n[1]": 6, "mesh.n[2]": 4, "mesh.n[3]": 2,
+                          "solver.step": 0.01})
+    finally:
+        _, log = rust.communicate()
+    wall = time.perf_counter() - clock
+    assert rust.returncode == 0, log
+    ours = read_csv(str(rust_csv))
+    assert len(ancf) == len(ours) == 201
+    np.testing.assert_array_equal(ours["time"], ancf["time"])
+    weight = -ancf["wrench.f[3]"][0]
+    radius = 0.83
+    scale = {n: weight for n in WRENCH[:3]} | {n: weight * radius for n in WRENCH[3:]}
+    scale |= {n: radius for n in COM} | {n: 1.0 for n in OBSERVABLES[:2]}
+    scale["liquid.kinetic_energy"] = weight * radius
+    worst = {n: np.abs(ancf[n] - ours[n]).max() / scale[n] for n in outputs}
+    print(f"ancf lane change, fmpy against the Rust run: largest difference over scale "
+          f"{max(worst.values()):.1e} ({max(worst, key=worst.get)}); {wall:.0f} s of wall time; "
+          f"{log.strip()}")
+    assert max(worst.values()) < 1e-12
+    # The window holds the lane change's first lateral load: above the rigid m a_max = 7.9 kN.
+    assert np.abs(ancf["wrench.f[2]"]).max() > 7e3
     assert ancf["liquid.min_det_j"].min() > 0.99
