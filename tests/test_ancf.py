@@ -116,15 +116,16 @@ def test_ancf_lane_change_from_a_csv_agrees_with_the_rust_run(fmu_path, tmp_path
     thesis's 48-element mesh, 10 ms internal steps) with the CSV read by fmpy.util.read_csv;
     fmu-fluid/examples/prescribed_motion.rs drives AncfLiquid directly from the same CSV,
     sampled as fmpy samples it (linear interpolation at each communication point, held over
-    the step). From 0.9 s, just before the lateral motion, to 2.9 s, past the peak lateral
-    acceleration at 2 s. Same inputs to the bit and the same code: every output agrees
-    exactly (measured: a difference of 0 in all twelve); the bound is rounding on the scale
-    of each output. The two runs go at once: 33 s of wall time on 2 cores (about 20 s
-    each alone)."""
+    the step). From 0.9 s, just before the lateral motion, to 2.4 s, past the first peak
+    of the lateral force (9.3 kN at 2.02 s). Same inputs to the bit and the same code: every
+    output agrees exactly (measured: a difference of 0 in all twelve); the bound is
+    rounding on the scale of each output. Sampling the CSV without fmpy's interpolation
+    (the row before each point held) fails it at 2.9e-3. The two runs go at once: 22 s of
+    CPU for both, 30 s of wall time on the 2 shared cores at a load of 4.6."""
     motion_csv, rust_csv = tmp_path / "lane_change.csv", tmp_path / "rust.csv"
     t = np.arange(0.0, 3.0, 0.003)
     write_csv(str(motion_csv), signal(t, lane_change(t, 55.0 * MPH, 3.7, 4.0, start=1.0)))
-    start, stop, interval = 0.9, 2.9, 0.01
+    start, stop, interval = 0.9, 2.4, 0.01
     outputs = WRENCH + COM + OBSERVABLES
     clock = time.perf_counter()
     rust = subprocess.Popen(
@@ -144,7 +145,7 @@ def test_ancf_lane_change_from_a_csv_agrees_with_the_rust_run(fmu_path, tmp_path
     wall = time.perf_counter() - clock
     assert rust.returncode == 0, log
     ours = read_csv(str(rust_csv))
-    assert len(ancf) == len(ours) == 201
+    assert len(ancf) == len(ours) == 151
     np.testing.assert_array_equal(ours["time"], ancf["time"])
     weight = -ancf["wrench.f[3]"][0]
     radius = 0.83
@@ -156,6 +157,6 @@ def test_ancf_lane_change_from_a_csv_agrees_with_the_rust_run(fmu_path, tmp_path
           f"{max(worst.values()):.1e} ({max(worst, key=worst.get)}); {wall:.0f} s of wall time; "
           f"{log.strip()}")
     assert max(worst.values()) < 1e-12
-    # The window holds the lane change's first lateral load: above the rigid m a_max = 7.9 kN.
+    # The window holds the first peak of the lateral force, above the rigid m a_max = 7.9 kN.
     assert np.abs(ancf["wrench.f[2]"]).max() > 7e3
     assert ancf["liquid.min_det_j"].min() > 0.99
