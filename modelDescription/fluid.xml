@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="tankslosh.fluid" guid="{85b69025-9183-901e-7a8f-e523f0209b37}" description="Liquid cargo in a vehicle tank: takes the tank&apos;s motion, returns the wrench of the liquid on the tank" author="tankslosh" version="0.1.0" generationTool="tankslosh fmi2 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="tankslosh.fluid" guid="{c9fcb62e-a836-a52f-14bb-542b8604cea4}" description="Liquid cargo in a vehicle tank: takes the tank&apos;s motion, returns the wrench of the liquid on the tank" author="tankslosh" version="0.1.0" generationTool="tankslosh fmi2 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="fluid" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="2" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -52,7 +52,7 @@
     <SimpleType name="Fidelity" description="Liquid model">
       <Enumeration>
         <Item name="rigid" value="1" description="Liquid frozen at its fill level (equivalent rigid body)"/>
-        <Item name="ancf" value="2" description="ANCF continuum liquid (thesis Ch. 2-3), box tank only"/>
+        <Item name="ancf" value="2" description="ANCF continuum liquid (thesis Ch. 2-3): box tanks with exact walls, curved tanks with penalty contact"/>
       </Enumeration>
     </SimpleType>
     <SimpleType name="TankShape" description="Tank geometry">
@@ -73,7 +73,7 @@
   <DefaultExperiment startTime="0.0" stopTime="10.0" stepSize="0.01"/>
   <ModelVariables>
     <!-- 1 -->
-    <ScalarVariable name="fidelity" valueReference="0" description="Liquid model: rigid = frozen at the fill level (thesis Sec. 2.9); ancf = ANCF continuum (box tank only)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="fidelity" valueReference="0" description="Liquid model: rigid = frozen at the fill level (thesis Sec. 2.9); ancf = ANCF continuum (box, cylinder and ellipsoidal-head tanks)" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="Fidelity" start="1"/>
     </ScalarVariable>
     <!-- 2 -->

@@ -67,7 +67,7 @@ fn parameters() -> Vec<Var> {
     let mut v = vec![
         Var::enumeration(
             "fidelity",
-            "Liquid model: rigid = frozen at the fill level (thesis Sec. 2.9); ancf = ANCF continuum (box tank only)",
+            "Liquid model: rigid = frozen at the fill level (thesis Sec. 2.9); ancf = ANCF continuum (box, cylinder and ellipsoidal-head tanks)",
             "Fidelity",
             FIDELITY_RIGID,
         ),
@@ -263,7 +263,7 @@ pub fn info() -> &'static ModelInfo {
             enumerations: vec![
                 EnumerationType::new("Fidelity", "Liquid model", &[
                     ("rigid", FIDELITY_RIGID, "Liquid frozen at its fill level (equivalent rigid body)"),
-                    ("ancf", FIDELITY_ANCF, "ANCF continuum liquid (thesis Ch. 2-3), box tank only"),
+                    ("ancf", FIDELITY_ANCF, "ANCF continuum liquid (thesis Ch. 2-3): box tanks with exact walls, curved tanks with penalty contact"),
                 ]),
                 EnumerationType::new("TankShape", "Tank geometry", &[
                     ("cylinder", SHAPE_CYLINDER, "Horizontal cylinder with flat ends (truck, thesis Fig. 2.3)"),
