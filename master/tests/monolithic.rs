@@ -143,3 +143,25 @@ fn coupled_run_converges_to_the_monolithic_one() {
     assert!(errors[0].0 < 7e-4 && errors[1].0 < 1.2e-4, "{errors:?}");
     assert!(errors[0].1 < 0.015 && errors[1].1 < 0.018, "{errors:?}");
 }
+
+#[test]
+fn what_the_monolithic_mode_cannot_join_is_refused_before_it_runs() {
+    let refused = |text: String, why: &str| {
+        let (_dir, path) = common::scene(&text);
+        let mut plan = master::load(&path).unwrap();
+        plan.coupling.scheme = Scheme::Monolithic;
+        let opts = master::Options { progress: false, ..Default::default() };
+        let out = master::run(&plan, &opts);
+        let message = out.error.map(|e| e.to_string()).unwrap_or_default();
+        assert!(message.contains(why), "{message:?} should say {why:?}");
+        assert!(out.report.iterations.is_empty(), "it ran: {message}");
+    };
+    let scene = truck_scene(0.01, 0.1);
+    refused(scene.replace("fidelity = \"ancf\"", "fidelity = \"rigid\""), "fidelity = ancf");
+    refused(scene.replace("vehicle = \"truck\"", "vehicle = \"spring_tank\""), "vehicle = truck");
+    let one_way = scene.replace(
+        "[[connect]]\nfrom = \"fluid.wrench.*\"\nto = \"vehicle.wrench.*\"\n",
+        "[[connect]]\nfrom = \"fluid.wrench.f[1]\"\nto = \"vehicle.wrench.f[2]\"\n",
+    );
+    refused(one_way, "tank port only");
+}
