@@ -26,14 +26,14 @@ use truck::TruckRun;
 /// A configured vehicle in motion.
 #[derive(Clone, Debug)]
 enum Run {
-    SpringTank(SpringTankRun),
+    SpringTank(Box<SpringTankRun>),
     Truck(Box<TruckRun>),
 }
 
 impl Run {
     fn from(values: &Values) -> Result<Run, ModelError> {
         match values.integer[ports().vehicle as usize] {
-            VEHICLE_SPRING_TANK => Ok(Run::SpringTank(SpringTankRun::from(values)?)),
+            VEHICLE_SPRING_TANK => Ok(Run::SpringTank(Box::new(SpringTankRun::from(values)?))),
             VEHICLE_TRUCK => Ok(Run::Truck(Box::new(TruckRun::from(values)?))),
             other => Err(invalid(format!("vehicle = {other} is not a Vehicle"))),
         }
@@ -179,7 +179,9 @@ impl Model for VehicleModel {
     fn read_state(&mut self, r: &mut StateReader, values: &Values) -> Result<(), StateError> {
         self.run = match r.u8()? {
             0 => None,
-            STATE_SPRING_TANK => Some(Run::SpringTank(SpringTankRun::read_state(r, values)?)),
+            STATE_SPRING_TANK => {
+                Some(Run::SpringTank(Box::new(SpringTankRun::read_state(r, values)?)))
+            }
             STATE_TRUCK => Some(Run::Truck(Box::new(TruckRun::read_state(r, values)?))),
             b => return Err(StateError::Invalid(format!("model flag {b}"))),
         };

@@ -318,8 +318,8 @@ impl TruckRun {
             set(p.q[i], m.p[i]);
         }
         let tires = truck.tire_outputs(&s.q, &s.v);
-        for k in 0..TIRE_COUNT {
-            let (fz, fy, fx) = tires[k].map_or((0.0, 0.0, 0.0), |o| (o.fz, o.brush.fy, o.brush.fx));
+        for (k, tire) in tires.iter().enumerate().take(TIRE_COUNT) {
+            let (fz, fy, fx) = tire.map_or((0.0, 0.0, 0.0), |o| (o.fz, o.brush.fy, o.brush.fx));
             set(p.tire_normal[k], fz);
             set(p.tire_lateral[k], fy);
             set(p.tire_longitudinal[k], fx);
@@ -407,8 +407,8 @@ impl TruckRun {
         let s = &self.state;
         let mut x = s.clone();
         x.t = s.t + tau;
-        for i in 0..s.q.len() {
-            let (v, a, j) = (s.v[i], s.vdot[i], jerk[i]);
+        for (i, &j) in jerk.iter().enumerate().take(s.q.len()) {
+            let (v, a) = (s.v[i], s.vdot[i]);
             x.q[i] += tau * v + tau * tau / 2.0 * a + tau.powi(3) / 6.0 * j;
             x.v[i] += tau * a + tau * tau / 2.0 * j;
         }

@@ -193,8 +193,7 @@ fn initial_wrench_weight_is_the_equilibrium() {
         &[("payload.mass", 0.0), ("solver.step", 5e-3)],
         &[("wrench.f[3]", -liquid)],
     );
-    let mut p = TruckParams::default();
-    p.payload = false;
+    let p = TruckParams { payload: false, ..TruckParams::default() };
     let weight = p.total_mass() * crate::truck::STANDARD_GRAVITY + liquid;
     let tires: f64 = f.get(&names("tire.normal", 10)).iter().sum();
     let a = Vector3::from_column_slice(&f.get(&names("tank.a", 3))).norm();

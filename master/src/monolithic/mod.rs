@@ -20,14 +20,13 @@ use dynamics::GeneralizedAlpha;
 pub use build::Monolithic;
 pub use link::{liquid_motion, Carrier, TankLink};
 
-use crate::output::{CsvWriter, PlotWriter, Progress, Report};
-use crate::run::{finish_plot, sampling, steps, Options, Outcome, RunError};
-use crate::scene::{Plan, Probe};
+use crate::output::{Progress, Report};
+use crate::run::{steps, Options, Outcome, Rows, RunError};
+use crate::scene::Plan;
 
 /// Runs `plan` monolithically (see the module doc).
 pub fn run(plan: &Plan, opts: &Options) -> Outcome {
     let clock = Instant::now();
-    let csv_path = opts.csv.clone().or_else(|| plan.csv.clone());
     let mut out = Outcome {
         columns: plan.probes.iter().map(|p| p.label.clone()).collect(),
         ..Outcome::default()
@@ -38,15 +37,15 @@ pub fn run(plan: &Plan, opts: &Options) -> Outcome {
         order: plan.participants.iter().map(|p| p.name.clone()).collect(),
         start_time: plan.start,
         end_time: plan.start,
-        csv: csv_path.clone(),
         ..Report::default()
     };
-    match Runner::new(plan, opts, csv_path) {
+    match Runner::new(plan, opts) {
         Ok(mut r) => {
             let result = r.run(&mut out);
-            out.error = r.flush().err();
-            finish_plot(&mut r.plot, &mut out.report, &mut out.error);
+            out.report.csv = r.rows.csv_path.clone();
+            r.rows.finish(&mut out.report, &mut out.error);
             out.error = result.err().or(out.error.take());
+            out.rows = std::mem::take(&mut r.rows.kept);
         }
         Err(e) => out.error = Some(e),
     }
@@ -83,42 +82,25 @@ struct Runner<'a> {
     plan: &'a Plan,
     mono: Monolithic,
     integrator: GeneralizedAlpha,
-    /// The CSV's probes first (`plan.probes`), then those only plotted.
-    probes: Vec<Probe>,
-    csv: Option<CsvWriter>,
-    plot: Option<PlotWriter>,
-    keep_rows: bool,
+    rows: Rows,
     progress: Progress,
 }
 
 impl<'a> Runner<'a> {
-    fn new(
-        plan: &'a Plan,
-        opts: &Options,
-        csv_path: Option<std::path::PathBuf>,
-    ) -> Result<Runner<'a>, RunError> {
+    fn new(plan: &'a Plan, opts: &Options) -> Result<Runner<'a>, RunError> {
         check_links(plan).map_err(RunError::Monolithic)?;
         let mut mono = Monolithic::new(plan).map_err(RunError::Monolithic)?;
         let fail = |e: dynamics::Error| RunError::Monolithic(format!("integrator: {e}"));
         let mut integrator = GeneralizedAlpha::new(&mono.system, mono.params).map_err(fail)?;
         integrator.initialize(&mut mono.system, &mut mono.state).map_err(fail)?;
-        let columns: Vec<String> = plan.probes.iter().map(|p| p.label.clone()).collect();
-        let (probes, plot) = sampling(plan)?;
-        let csv = match &csv_path {
-            Some(p) => Some(
-                CsvWriter::create(p, &columns)
-                    .map_err(|e| RunError::Csv { path: p.clone(), source: e })?,
-            ),
-            None => None,
-        };
+        let rows = Rows::new(plan, opts)?;
         let progress = Progress::new(steps(plan), opts.progress);
-        let keep_rows = opts.keep_rows;
-        Ok(Runner { plan, mono, integrator, probes, csv, plot, keep_rows, progress })
+        Ok(Runner { plan, mono, integrator, rows, progress })
     }
 
     fn run(&mut self, out: &mut Outcome) -> Result<(), RunError> {
         let (start, step, stop) = (self.plan.start, self.plan.step, self.plan.stop);
-        self.record(start, out)?;
+        self.record(start)?;
         let before = self.integrator.stats().newton_iterations;
         let mut last = before;
         for n in 0..steps(self.plan) {
@@ -134,7 +116,7 @@ impl<'a> Runner<'a> {
             out.report.iterations.push((total - last) as u32);
             last = total;
             out.report.end_time = t1;
-            self.record(t1, out)?;
+            self.record(t1)?;
         }
         self.progress.finish();
         out.report.completed = true;
@@ -142,20 +124,9 @@ impl<'a> Runner<'a> {
     }
 
     /// The outputs at the current state, written by the models' own code.
-    fn record(&mut self, t: f64, out: &mut Outcome) -> Result<(), RunError> {
+    fn record(&mut self, t: f64) -> Result<(), RunError> {
         let row = self.sample().map_err(RunError::Monolithic)?;
-        let csv_row = &row[..self.plan.probes.len()];
-        if let Some(csv) = &mut self.csv {
-            csv.row(t, csv_row)
-                .map_err(|e| RunError::Csv { path: csv.path().to_path_buf(), source: e })?;
-        }
-        if let Some(plot) = &mut self.plot {
-            plot.row(t, &row);
-        }
-        if self.keep_rows {
-            out.rows.push(std::iter::once(t).chain(csv_row.iter().copied()).collect());
-        }
-        Ok(())
+        self.rows.write(t, &row)
     }
 
     fn sample(&mut self) -> Result<Vec<f64>, String> {
@@ -167,7 +138,7 @@ impl<'a> Runner<'a> {
         let ancf = m.fluid.model.ancf_liquid_mut().expect("checked by Monolithic::new");
         ancf.set_state(&liquid, motion);
         m.fluid.model.write_liquid_outputs(&mut m.fluid.values).map_err(text)?;
-        let row = self.probes.iter().map(|p| {
+        let row = self.rows.probes.iter().map(|p| {
             let values = if p.participant == m.fluid.participant {
                 &m.fluid.values
             } else {
@@ -182,12 +153,5 @@ impl<'a> Runner<'a> {
             }
         });
         Ok(row.collect())
-    }
-
-    fn flush(&mut self) -> Result<(), RunError> {
-        if let Some(csv) = &mut self.csv {
-            csv.flush().map_err(|e| RunError::Csv { path: csv.path().to_path_buf(), source: e })?;
-        }
-        Ok(())
     }
 }

@@ -70,8 +70,9 @@ impl Reference {
                     format!("row {} has {} values for {} columns", n + 1, row.len(), header.len());
                 return Err(m);
             }
-            if rows.last().is_some_and(|last| !(row[0] > last[0])) {
-                return Err(format!("row {}: times must increase", n + 1));
+            let after_last = rows.last().is_none_or(|last: &Vec<f64>| row[0] > last[0]);
+            if !(row[0].is_finite() && after_last) {
+                return Err(format!("row {}: times must be finite and increase", n + 1));
             }
             rows.push(row);
         }

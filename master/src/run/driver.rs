@@ -9,14 +9,15 @@ use fmi2::import::ImportError;
 use super::check::{check, Checked};
 use super::participant::Participant;
 use super::record::Recorder;
+use super::rows::Rows;
 use super::setup::{initialize, instantiate};
 use super::window::{explicit_step, Mode, Values, Window};
 use super::{accelerator, fields, scale, RunError};
 use crate::coupling::acceleration::{Acceleration, AccelerationError};
 use crate::coupling::{iterate, Iteration, RelativeMeasure};
-use crate::output::{CsvWriter, NonConvergence, PlotWriter, Progress, Report, Series};
+use crate::output::{NonConvergence, Progress, Report};
 use crate::scene::file::{Predictor, Scheme};
-use crate::scene::{Plan, Probe};
+use crate::scene::Plan;
 
 #[derive(Clone, Debug)]
 pub struct Options {
@@ -68,52 +69,15 @@ pub fn run(plan: &Plan, opts: &Options) -> Outcome {
     match Runner::new(plan, &checked, opts) {
         Ok(mut r) => {
             let result = r.run();
-            if let Some(csv) = &mut r.csv {
-                if let Err(e) = csv.flush() {
-                    out.error = Some(RunError::Csv { path: csv.path().to_path_buf(), source: e });
-                }
-            }
-            finish_plot(&mut r.plot, &mut r.report, &mut out.error);
+            r.rows.finish(&mut r.report, &mut out.error);
             out.error = result.err().or(out.error);
             r.report.wall = clock.elapsed();
-            out.columns = r.recorder.columns[..r.csv_columns].to_vec();
-            (out.report, out.rows) = (r.report, r.rows);
+            out.columns = r.rows.columns();
+            (out.report, out.rows) = (r.report, r.rows.kept);
         }
         Err(e) => out.error = Some(e),
     }
     with_reference(plan, out)
-}
-
-/// The probes sampled at each output time (the CSV's, then those only plotted) and
-/// the plot's writer, created now so that a bad path fails before the first step.
-pub(crate) fn sampling(plan: &Plan) -> Result<(Vec<Probe>, Option<PlotWriter>), RunError> {
-    let (probes, plotted) = sampled(plan);
-    let Some(spec) = &plan.plot else { return Ok((probes, None)) };
-    let series = spec
-        .probes
-        .iter()
-        .map(|p| Series { label: p.label.clone(), unit: p.unit.clone() })
-        .collect();
-    let plot = PlotWriter::create(&spec.path, series, plotted, (plan.start, plan.stop))
-        .map_err(|e| RunError::Plot { path: spec.path.clone(), source: e })?;
-    Ok((probes, Some(plot)))
-}
-
-/// Writes the plot once, from the rows recorded, whether the run completed or not;
-/// the report learns where, and a failure joins `error` unless there is one.
-pub(crate) fn finish_plot(
-    plot: &mut Option<PlotWriter>,
-    report: &mut Report,
-    error: &mut Option<RunError>,
-) {
-    let Some(plot) = plot else { return };
-    match plot.finish() {
-        Ok(()) => report.plot = Some(plot.path().to_path_buf()),
-        Err(e) => {
-            let path = plot.path().to_path_buf();
-            *error = error.take().or(Some(RunError::Plot { path, source: e }));
-        }
-    }
 }
 
 /// The report's errors against `[output] reference`, if the scene names one.
@@ -132,12 +96,7 @@ struct Runner<'a> {
     acc: Box<dyn Acceleration>,
     measure: RelativeMeasure,
     recorder: Recorder,
-    /// The first columns of the recorder's rows are the CSV's; the plot's follow.
-    csv_columns: usize,
-    csv: Option<CsvWriter>,
-    plot: Option<PlotWriter>,
-    keep_rows: bool,
-    rows: Vec<Vec<f64>>,
+    rows: Rows,
     progress: Progress,
     report: Report,
 }
@@ -156,17 +115,8 @@ impl<'a> Runner<'a> {
         let values = initialize(&mut parts, topo, &measure, iterated)?;
         let mut acc = accelerator(c);
         acc.initialize(&scale(&measure, topo, &values.start));
-        let (probes, plot) = sampling(plan)?;
-        let recorder = Recorder::new(&probes);
-        let csv_columns = plan.probes.len();
-        let csv_path = opts.csv.clone().or_else(|| plan.csv.clone());
-        let csv = match &csv_path {
-            Some(p) => Some(
-                CsvWriter::create(p, &recorder.columns[..csv_columns])
-                    .map_err(|e| RunError::Csv { path: p.clone(), source: e })?,
-            ),
-            None => None,
-        };
+        let rows = Rows::new(plan, opts)?;
+        let recorder = Recorder::new(&rows.probes);
         let report = Report {
             scheme: format!("{:?}", c.scheme).to_lowercase(),
             acceleration: if strong { acc.name().to_string() } else { "-".into() },
@@ -174,26 +124,12 @@ impl<'a> Runner<'a> {
             interface_size: topo.interface.len(),
             start_time: plan.start,
             end_time: plan.start,
-            csv: csv_path,
+            csv: rows.csv_path.clone(),
             ..Report::default()
         };
         let progress = Progress::new(steps(plan), opts.progress);
-        let mut r = Runner {
-            plan,
-            checked,
-            parts,
-            values,
-            acc,
-            measure,
-            recorder,
-            csv_columns,
-            csv,
-            plot,
-            keep_rows: opts.keep_rows,
-            rows: Vec::new(),
-            progress,
-            report,
-        };
+        let mut r =
+            Runner { plan, checked, parts, values, acc, measure, recorder, rows, progress, report };
         r.record(plan.start)?;
         Ok(r)
     }
@@ -321,43 +257,11 @@ impl<'a> Runner<'a> {
     fn record(&mut self, t: f64) -> Result<(), RunError> {
         let (topo, end) = (&self.checked.topo, &self.values.end);
         let row = self.recorder.sample(&self.parts, |k| end[topo.derived_source[k]])?;
-        let csv_row = &row[..self.csv_columns];
-        if let Some(csv) = &mut self.csv {
-            csv.row(t, csv_row)
-                .map_err(|e| RunError::Csv { path: csv.path().to_path_buf(), source: e })?;
-        }
-        if let Some(plot) = &mut self.plot {
-            plot.row(t, &row);
-        }
-        if self.keep_rows {
-            self.rows.push(std::iter::once(t).chain(csv_row.iter().copied()).collect());
-        }
-        Ok(())
+        self.rows.write(t, &row)
     }
 }
 
 /// Macro steps from start to stop (the last one shorter if step does not divide).
 pub fn steps(plan: &Plan) -> u64 {
     ((plan.stop - plan.start) / plan.step - 1e-9).ceil().max(1.0) as u64
-}
-
-/// What is sampled at each communication point: the CSV's variables, then the plotted
-/// ones not among them; and the column of each plotted one in that list.
-fn sampled(plan: &Plan) -> (Vec<Probe>, Vec<usize>) {
-    let mut probes = plan.probes.clone();
-    let Some(spec) = &plan.plot else {
-        return (probes, Vec::new());
-    };
-    let columns = spec
-        .probes
-        .iter()
-        .map(|p| match probes.iter().position(|q| q == p) {
-            Some(c) => c,
-            None => {
-                probes.push(p.clone());
-                probes.len() - 1
-            }
-        })
-        .collect();
-    (probes, columns)
 }

@@ -5,13 +5,14 @@ mod driver;
 mod jacobian;
 mod participant;
 mod record;
+mod rows;
 mod setup;
 mod topology;
 mod window;
 
 pub use check::{check, Checked};
-pub(crate) use driver::{finish_plot, sampling};
 pub use driver::{run, steps, Options, Outcome};
+pub(crate) use rows::Rows;
 pub use topology::{Derivative, Feed, Source, Topology};
 
 use fmi2::import::ImportError;
