@@ -12,6 +12,9 @@ after the other, alternately out and back (a hard case for the ANCF liquid: it p
 smallest det J, the largest volume error and kinetic energy, and --plot-observables draws
 them). A run that fails (fmi2Discard) still writes and summarizes what it reached, and
 exits 1.
+
+scripts/braking.py drives the same tank through the thesis's braking (Sec. 2.9.1) with the
+pieces shared here: `signal`, `simulate`, `Progress`, `health`, `plot_beside`.
 """
 
 import argparse
@@ -99,24 +102,8 @@ def main():
     if args.fidelity == "ancf":
         outputs += OBSERVABLES
 
-    def run(fidelity, progress=None):
-        start = {"fidelity": FIDELITY[fidelity]}
-        if fidelity == "ancf":
-            start.update({"mesh.n[1]": 6, "mesh.n[2]": 4, "mesh.n[3]": 2, "solver.step": args.solver_step})
-        # Inputs are held over each step (fmpy 0.3 can pass input derivatives for at most
-        # nine inputs, and this scene has nineteen), so keep the step small.
-        return simulate_fmu(args.fmu, stop_time=args.stop, output_interval=args.step, input=motion,
-                            output=outputs, start_values=start, step_finished=progress)
-
-    progress = Progress()
-    clock = time.perf_counter()
-    try:
-        result, failure = run(args.fidelity, progress), None
-    except Exception as e:  # fmi2Discard or fmi2Error: what was reached is still a result
-        if progress.recorder is None:
-            raise
-        result, failure = progress.recorder.result(), e
-    wall = time.perf_counter() - clock
+    result, failure, wall, _ = simulate(args.fmu, args.fidelity, motion, outputs, args.stop, args.step,
+                                     args.solver_step)
     out = pathlib.Path(args.out)
     out.parent.mkdir(parents=True, exist_ok=True)
     write_csv(str(out), result)
@@ -139,36 +126,75 @@ def main():
         observables(result, args)
     print(f"  wrote {out} ({len(result)} rows)")
     if args.plot:
-        plot(args.plot, run("rigid"), result, args)
+        rigid, *_ = simulate(args.fmu, "rigid", motion, outputs, args.stop, args.step)
+        plot(args.plot, rigid, result, args)
     if args.plot_observables:
         plot_observables(args.plot_observables, result, args)
     return 0 if failure is None else 1
 
 
+def simulate(fmu, fidelity, motion, outputs, stop, step, solver_step=0.01, start_values=None):
+    """fluid.fmu (the half-full truck tank; ancf: the thesis's 6 x 4 x 2 mesh with internal
+    step `solver_step` [s]) driven by the tank kinematics `motion` (a `signal`) to `stop`
+    with communication step `step` [s], recording `outputs`; `start_values` adds to or
+    overrides the FMU's parameters. Returns (result, failure, wall time [s], progress): a
+    run that fails (fmi2Discard or fmi2Error) returns what it reached and the exception;
+    `progress.walls` holds the wall time of each communication point."""
+    start = {"fidelity": FIDELITY[fidelity]}
+    if fidelity == "ancf":
+        start.update({"mesh.n[1]": 6, "mesh.n[2]": 4, "mesh.n[3]": 2, "solver.step": solver_step})
+    start.update(start_values or {})
+    progress = Progress()
+    clock = time.perf_counter()
+    try:
+        # Inputs are held over each step (fmpy 0.3 can pass input derivatives for at most
+        # nine inputs, and this scene has nineteen), so keep the step small.
+        result, failure = simulate_fmu(fmu, stop_time=stop, output_interval=step, input=motion,
+                                       output=outputs, start_values=start,
+                                       step_finished=progress), None
+    except Exception as e:  # what was reached is still a result
+        if progress.recorder is None:
+            raise
+        result, failure = progress.recorder.result(), e
+    return result, failure, time.perf_counter() - clock, progress
+
+
 class Progress:
     """fmpy's step_finished callback: keeps the recorder (so that a failed run still has
-    its results) and prints the simulated time every 5 s of it."""
+    its results), the wall time [s] at each communication point (`walls`, where a run is
+    slow) and prints the simulated time every 5 s of it."""
 
     def __init__(self):
-        self.recorder, self.clock, self.shown = None, time.perf_counter(), 0
+        self.recorder, self.clock, self.shown, self.walls = None, time.perf_counter(), 0, []
 
     def __call__(self, t, recorder):
         self.recorder = recorder
+        self.walls.append((t, time.perf_counter() - self.clock))
         if t >= self.shown + 5.0 - 1e-9:
             self.shown = round(t)
             print(f"  t = {t:.2f} s after {time.perf_counter() - self.clock:.0f} s wall", flush=True)
         return True
 
 
-def observables(result, args):
-    """The liquid's health (inverted elements, volume, energy) and the wrench's peaks."""
+def health(result):
+    """Prints the ANCF liquid's health: the smallest det J (inverted elements), the largest
+    volume error and the largest kinetic energy relative to the tank, with their times."""
     t = result["time"]
     det = result["liquid.min_det_j"]
     energy = result["liquid.kinetic_energy"]
-    volume = np.abs(result["liquid.volume_error"])
+    volume = result["liquid.volume_error"]
+    k = np.abs(volume).argmax()
     print(f"  smallest det J {det.min():.4f} (t = {t[det.argmin()]:.2f} s); "
-          f"largest |volume error| {volume.max():.2e} (t = {t[volume.argmax()]:.2f} s)")
+          f"largest |volume error| {abs(volume[k]):.2e} ({volume[k]:+.2e}, t = {t[k]:.2f} s)")
     print(f"  largest kinetic energy relative to the tank {energy.max():.1f} J (t = {t[energy.argmax()]:.2f} s)")
+
+
+def observables(result, args):
+    """The liquid's health, the kinetic energy of each lane change and the wrench's peaks."""
+    health(result)
+    t = result["time"]
+    det = result["liquid.min_det_j"]
+    energy = result["liquid.kinetic_energy"]
     for k in range(args.repeat):
         start = 1.0 + k * args.duration
         window = (t >= start) & (t < start + args.duration)
@@ -179,36 +205,51 @@ def observables(result, args):
     print(f"  wrench peaks |.| (kN, kN.m): {peaks}")
 
 
-def plot(path, rigid, ancf, args):
-    """The ANCF wrench beside the rigid one, and the ANCF centre of mass."""
+def plot_beside(rigid, ancf, panels, com, title):
+    """A 2 x 2 figure: three `panels` (variable, scale, label) of the ANCF run beside the
+    rigid one, then the ANCF centre of mass from rest [cm] for the components `com`
+    (1, 2, 3: x, y, z in the tank frame). Returns (figure, axes) for the caller to add to
+    and `save`."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
     fig, ax = plt.subplots(2, 2, figsize=(11, 7), sharex=True)
     t = ancf["time"]
-    for a, name, scale, label in [(ax[0, 0], "wrench.f[2]", 1e-3, "lateral force on the tank [kN]"),
-                                  (ax[0, 1], "wrench.t[1]", 1e-3, "roll torque on the tank [kN m]"),
-                                  (ax[1, 0], "wrench.f[3]", 1e-3, "vertical force on the tank [kN]")]:
+    for a, (name, scale, label) in zip(ax.flat, panels):
         a.plot(rigid["time"], rigid[name] * scale, "k--", label="rigid liquid")
         a.plot(t, ancf[name] * scale, "b", label="ANCF liquid (48 elements)")
         a.set_ylabel(label)
         a.grid(True)
     ax[0, 0].legend()
-    for k, colour in zip((1, 2, 3), "rgb"):
+    for k in com:
         rest = ancf[f"liquid.com[{k}]"][0]
-        ax[1, 1].plot(t, (ancf[f"liquid.com[{k}]"] - rest) * 100, colour, label="xyz"[k - 1])
+        ax[1, 1].plot(t, (ancf[f"liquid.com[{k}]"] - rest) * 100, "rgb"[k - 1], label="xyz"[k - 1])
     ax[1, 1].set_ylabel("ANCF centre of mass from rest [cm], tank frame")
     ax[1, 1].legend()
     ax[1, 1].grid(True)
     for a in ax[1]:
         a.set_xlabel("time [s]")
-    fig.suptitle(f"Truck tank, half full, lane change {args.offset} m in {args.duration} s at "
-                 f"{args.speed_mph:g} mph (prescribed motion)")
+    fig.suptitle(title)
     fig.tight_layout()
+    return fig, ax
+
+
+def save(fig, path):
     pathlib.Path(path).parent.mkdir(parents=True, exist_ok=True)
     fig.savefig(path, dpi=90)
     print(f"  wrote {path}")
+
+
+def plot(path, rigid, ancf, args):
+    """The ANCF wrench beside the rigid one, and the ANCF centre of mass."""
+    panels = [("wrench.f[2]", 1e-3, "lateral force on the tank [kN]"),
+              ("wrench.t[1]", 1e-3, "roll torque on the tank [kN m]"),
+              ("wrench.f[3]", 1e-3, "vertical force on the tank [kN]")]
+    fig, _ = plot_beside(rigid, ancf, panels, (1, 2, 3),
+                         f"Truck tank, half full, lane change {args.offset} m in {args.duration} s at "
+                         f"{args.speed_mph:g} mph (prescribed motion)")
+    save(fig, path)
 
 
 def plot_observables(path, ancf, args):
@@ -231,9 +272,7 @@ def plot_observables(path, ancf, args):
     fig.suptitle(f"Truck tank, half full, ANCF liquid (48 elements): {args.repeat} lane changes of "
                  f"{args.offset} m in {args.duration} s back and forth at {args.speed_mph:g} mph")
     fig.tight_layout()
-    pathlib.Path(path).parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=90)
-    print(f"  wrote {path}")
+    save(fig, path)
 
 
 if __name__ == "__main__":
