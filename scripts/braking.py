@@ -105,11 +105,17 @@ def summary(result, args, a_peak):
     after = t >= end
     if after.sum() < 3:
         return
-    # The slosh after the braking ends, about the level liquid's centre of mass (at rest).
+    # The slosh after the braking ends, about the level liquid's centre of mass (at rest):
+    # its extreme between successive zero crossings (a half wave each), and the period.
     swing = com[after] - rest
     crossings = zero_crossings(t[after], swing)
-    print(f"  rebound after t = {end:g} s: centre of mass {swing.min() * 1e3:+.1f} .. {swing.max() * 1e3:+.1f} mm "
-          f"from rest; zero crossings at {', '.join(f'{c:.2f}' for c in crossings)} s")
+    print(f"  rebound after t = {end:g} s: zero crossings of the centre of mass (from rest) at "
+          f"{', '.join(f'{c:.2f}' for c in crossings)} s")
+    edges = np.concatenate([[end], crossings, [t[-1]]])
+    for a, b in zip(edges, edges[1:]):
+        w = (t[after] >= a) & (t[after] <= b)
+        i = np.abs(swing[w]).argmax()
+        print(f"    {a:.2f} .. {b:.2f} s: extreme {swing[w][i] * 1e3:+.1f} mm at t = {t[after][w][i]:.2f} s")
     if len(crossings) >= 3:
         periods = 2.0 * np.diff(crossings)
         print(f"    period from successive crossings (2 x half periods) {', '.join(f'{p:.2f}' for p in periods)} s")
@@ -200,6 +206,12 @@ def main():
     print(f"  liquid mass {mass:.1f} kg; peak longitudinal force on the tank {force[k] / 1e3:.2f} kN "
           f"(t = {result['time'][k]:.2f} s; m a_peak = {mass * a_peak / 1e3:.2f} kN at "
           f"a_peak = {a_peak:.3f} m/s2, t = {args.start + args.duration / 2:g} s)")
+    # The contact impacts put spikes of a step or two on the force (on top of the impact
+    # pulse of the liquid reaching the front end): its mean over 0.1 s.
+    n = max(1, round(0.1 / args.step))
+    mean = np.convolve(force, np.ones(n) / n, mode="same")
+    k = mean.argmax()
+    print(f"  its mean over 0.1 s peaks at {mean[k] / 1e3:.2f} kN (t = {result['time'][k]:.2f} s)")
     fz, ty = result["wrench.f[3]"], result["wrench.t[2]"]
     print(f"  vertical force {fz.min() / 1e3:.2f} .. {fz.max() / 1e3:.2f} kN (weight {mass * G / 1e3:.2f} kN); "
           f"pitch torque {ty.min() / 1e3:.2f} .. {ty.max() / 1e3:.2f} kN.m")
