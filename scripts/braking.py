@@ -21,9 +21,9 @@ import pathlib
 import sys
 
 import numpy as np
-from fmpy.util import write_csv
 
-from lane_change import MPH, OBSERVABLES, WRENCH, health, plot_beside, save, signal, simulate
+from lane_change import (MPH, OBSERVABLES, WRENCH, health, plot_beside, report_run, save, signal,
+                         simulate)
 
 G = 9.81  # m/s2, fluid.fmu's default gravity
 RADIUS, LENGTH = 0.83, 5.05  # m, fluid.fmu's default (truck) tank
@@ -189,17 +189,10 @@ def main():
     result, failure, wall, progress = simulate(args.fmu, args.fidelity, motion, outputs, args.stop,
                                                args.step, args.solver_step, extra)
     out = pathlib.Path(args.out)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    write_csv(str(out), result)
-
     mass = -result["wrench.f[3]"][0] / G
     a_peak = (v0 - v1) * math.pi / (2.0 * args.duration)
-    reached = result["time"][-1]
-    print(f"braking {args.from_mph:g} -> {args.to_mph:g} mph in {args.duration:g} s from t = {args.start:g} s, "
-          f"{args.fidelity} liquid: {reached:g} of {args.stop:g} s in {wall:.1f} s wall "
-          f"(real-time factor {reached / wall:.3f})")
-    if failure is not None:
-        print(f"  FAILED after t = {reached:g} s: {failure}")
+    report_run(f"braking {args.from_mph:g} -> {args.to_mph:g} mph in {args.duration:g} s from "
+               f"t = {args.start:g} s", out, result, wall, args, failure)
     slow_seconds(progress.walls)
     force = result["wrench.f[1]"]
     k = force.argmax()

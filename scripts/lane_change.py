@@ -75,6 +75,17 @@ def signal(t, motion):
     return np.array(list(zip(t, *motion.values())), dtype=[("time", float)] + [(n, float) for n in motion])
 
 
+def report_run(what, out, result, wall, args, failure):
+    """Writes the result as fmpy's CSV and prints how far the run got, at what speed."""
+    out.parent.mkdir(parents=True, exist_ok=True)
+    write_csv(str(out), result)
+    reached = result["time"][-1]
+    print(f"{what}, {args.fidelity} liquid: {reached:g} of {args.stop:g} s in {wall:.1f} s wall "
+          f"(real-time factor {reached / wall:.3f})")
+    if failure is not None:
+        print(f"  FAILED after t = {reached:g} s: {failure}")
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--fmu", default="target/fmu/fluid.fmu")
@@ -105,18 +116,11 @@ def main():
     result, failure, wall, _ = simulate(args.fmu, args.fidelity, motion, outputs, args.stop, args.step,
                                      args.solver_step)
     out = pathlib.Path(args.out)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    write_csv(str(out), result)
-
     mass = -result["wrench.f[3]"][0] / 9.81
     peak_lateral = np.abs(result["wrench.f[2]"]).max()
     peak_accel = 2.0 * math.pi * args.offset / args.duration ** 2
-    reached = result["time"][-1]
-    print(f"{args.repeat} lane change(s) {args.offset} m in {args.duration} s at {args.speed_mph} mph, "
-          f"{args.fidelity} liquid: {reached:g} of {args.stop:g} s in {wall:.1f} s wall "
-          f"(real-time factor {reached / wall:.3f})")
-    if failure is not None:
-        print(f"  FAILED after t = {reached:g} s: {failure}")
+    report_run(f"{args.repeat} lane change(s) {args.offset} m in {args.duration} s at "
+               f"{args.speed_mph} mph", out, result, wall, args, failure)
     print(f"  liquid mass {mass:.1f} kg; peak lateral force on the tank {peak_lateral / 1e3:.2f} kN "
           f"(m a_max = {mass * peak_accel / 1e3:.2f} kN at a_max = {peak_accel:.3f} m/s2)")
     print(f"  peak roll torque {np.abs(result['wrench.t[1]']).max() / 1e3:.2f} kN.m")
