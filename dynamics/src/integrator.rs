@@ -30,7 +30,18 @@ pub struct GeneralizedAlpha {
     pub(crate) factor_h: Option<f64>,
     /// Back-off of Jacobian reuse across steps.
     pub(crate) reuse: Reuse,
+    /// The factorization was made at the predictor of the next step, of this size
+    /// ([`GeneralizedAlpha::prepare_step_matrix`]).
+    pub(crate) prepared_h: Option<f64>,
     pub(crate) stats: Stats,
+}
+
+/// A factored Newton matrix of one step, to restart that step with.
+#[derive(Clone, Debug)]
+pub struct StepMatrix {
+    numeric: faer::sparse::linalg::lu::NumericLu<usize, f64>,
+    diag: Vec<f64>,
+    h: f64,
 }
 
 /// Scratch of the constraint-drift estimates.
@@ -62,6 +73,7 @@ impl GeneralizedAlpha {
             drift: Drift { q: z(n_q), plus: z(n_c), minus: z(n_c), mid: z(n_c) },
             factor_h: None,
             reuse: Reuse::default(),
+            prepared_h: None,
             stats: Stats::default(),
         })
     }
@@ -85,7 +97,55 @@ impl GeneralizedAlpha {
     /// (e.g. after the model's parameters changed).
     pub fn invalidate(&mut self) {
         self.factor_h = None;
+        self.prepared_h = None;
         self.reuse = Reuse::default();
+    }
+
+    /// Evaluates and factors the Newton matrix of the next step, of size `h` from
+    /// `state`, at its predictor, as that step would at its start, but with the
+    /// system as it is now. A caller that must replay bit for bit can make the matrix
+    /// a function of the state alone (the FMU sets the tank motion of the window's
+    /// start), and then reuse it for every re-evaluation of the window
+    /// ([`StepMatrix`]). The next step of size h starts with it as if fresh.
+    pub fn prepare_step_matrix<S: System + ?Sized>(
+        &mut self,
+        sys: &mut S,
+        state: &State,
+        h: f64,
+    ) -> Result<(), Error> {
+        self.predict(state, h);
+        let (bp, gp) = self.coef.newton_weights(h);
+        self.factor(sys, state.t + h, [1.0, gp, bp, 1.0], 1.0).map_err(|e| match e {
+            crate::newton::StepError::Hard(e) => e,
+            crate::newton::StepError::Reject { cause, .. } => {
+                Error::Setup(format!("step matrix at t = {}: {cause:?}", state.t))
+            }
+        })?;
+        self.factor_h = Some(h);
+        self.prepared_h = Some(h);
+        Ok(())
+    }
+
+    /// The factorization [`GeneralizedAlpha::prepare_step_matrix`] made (None if
+    /// there is none pending).
+    pub fn step_matrix(&self) -> Option<StepMatrix> {
+        let h = self.prepared_h?;
+        Some(StepMatrix { numeric: self.lu.numeric()?, diag: self.work.diag.clone(), h })
+    }
+
+    /// Makes `m` (from [`GeneralizedAlpha::step_matrix`] of an integrator of the same
+    /// system) the matrix the next step of its size starts with.
+    pub fn set_step_matrix(&mut self, m: StepMatrix) {
+        self.lu.set_numeric(m.numeric);
+        self.work.diag = m.diag;
+        (self.factor_h, self.prepared_h) = (Some(m.h), Some(m.h));
+    }
+
+    /// The size of the next sub-step [`GeneralizedAlpha::integrate_to`] would take
+    /// from `state` towards `t_end`.
+    pub fn next_step_size(&self, state: &State, t_end: f64) -> f64 {
+        let h = if state.h > 0.0 && state.h.is_finite() { state.h } else { self.params.h };
+        self.sub_step(h.min(self.params.h), t_end - state.t).0
     }
 
     /// Advances `state` to exactly `t_end` (bitwise) in sub-steps of at most h.

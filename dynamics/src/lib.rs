@@ -28,7 +28,7 @@ pub use coupled::{Coupled, Link};
 pub use error::{Error, Failure, Report, Stats};
 pub use fd::FiniteDiff;
 pub use init::InitReport;
-pub use integrator::GeneralizedAlpha;
+pub use integrator::{GeneralizedAlpha, StepMatrix};
 pub use lu::LuFailure;
 pub use params::{Landing, NewtonParams, Params};
 pub use state::State;

@@ -52,6 +52,17 @@ impl SparseLu {
         Ok(())
     }
 
+    /// A copy of the numeric factors (None before a successful factorization).
+    pub(crate) fn numeric(&self) -> Option<NumericLu<usize, f64>> {
+        self.factored.then(|| self.numeric.clone())
+    }
+
+    /// Puts back factors from [`SparseLu::numeric`] of this same analysis.
+    pub(crate) fn set_numeric(&mut self, numeric: NumericLu<usize, f64>) {
+        self.numeric = numeric;
+        self.factored = true;
+    }
+
     /// Solves A x = rhs in place with the last factorization.
     pub(crate) fn solve(&mut self, rhs: &mut [f64]) {
         debug_assert!(self.factored, "solve before a successful factorization");

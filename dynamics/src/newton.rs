@@ -117,7 +117,7 @@ impl GeneralizedAlpha {
     /// Predictor: v̇_{n+1} = v̇_n (exact for constant accelerations such as gravity),
     /// q, v from the update, λ_{n+1} = λ_n. Also sets the start value a_n of the
     /// auxiliary acceleration for a step of size h (see [`State::h_last`]).
-    fn predict(&mut self, s: &State, h: f64) {
+    pub(crate) fn predict(&mut self, s: &State, h: f64) {
         let k = self.coef;
         let w = &mut self.work;
         let scale = if s.h_last > 0.0 { h / s.h_last } else { 1.0 };
@@ -173,7 +173,7 @@ impl GeneralizedAlpha {
             }));
         }
         self.stats.factorizations += 1;
-        self.factor_h = None;
+        (self.factor_h, self.prepared_h) = (None, None);
         self.lu.factor(self.jac.matrix()).map_err(Failure::from)?;
         self.jac.diagonal(&mut self.work.diag);
         Ok(())
@@ -196,14 +196,16 @@ impl GeneralizedAlpha {
         let np = self.params.newton;
         let (bp, gp) = self.coef.newton_weights(h);
         self.predict(s, h);
-        let stale_start = self.reusable(h);
+        // A matrix prepared at this step's predictor is as good as a fresh one.
+        let prepared = self.prepared_h.take() == Some(h);
+        let stale_start = !prepared && self.reusable(h);
         let mut p = Progress {
             iterations: 0,
             since_restart: 0,
             inc: f64::INFINITY,
             theta: f64::NAN,
             residual: f64::NAN,
-            refactor: !stale_start,
+            refactor: !(stale_start || prepared),
             from_predictor: !stale_start,
             full: false,
             refactored: false,

@@ -12,7 +12,9 @@
 //! built integrator continues a restored state bit for bit (the pattern of
 //! fmu-vehicle/src/solver.rs). A clone therefore carries no integrator.
 
-use dynamics::{Error, GeneralizedAlpha, NewtonParams, Params, State};
+use std::sync::{Arc, Mutex};
+
+use dynamics::{Error, GeneralizedAlpha, NewtonParams, Params, State, StepMatrix};
 
 use crate::liquid::{
     settle, settle_ramped, BoxMesh, Contact, ContactParams, Dofs, LiquidBody, LiquidParams,
@@ -104,6 +106,34 @@ pub struct AncfLiquid {
     body: LiquidBody,
     state: State,
     integrator: Option<GeneralizedAlpha>,
+    /// The first sub-step's Newton matrix of the last window, and what it is a
+    /// function of ([`start_matrix`]). Shared by clones: the FMI layer restores a
+    /// clone taken before the window for each re-evaluation, and the matrix is a
+    /// function of its key, so whichever clone made it may use it.
+    window_matrix: WindowMatrix,
+}
+
+type WindowMatrix = Arc<Mutex<Option<(WindowKey, StepMatrix)>>>;
+
+/// What a window's first Newton matrix depends on: the state it starts from, the tank
+/// motion at its start and the sub-step size, compared bit for bit.
+#[derive(Clone, Debug, PartialEq)]
+struct WindowKey {
+    state: Vec<u64>,
+    motion: Vec<u64>,
+    h: u64,
+}
+
+impl WindowKey {
+    fn new(state: &State, motion: &TankMotion, h: f64) -> WindowKey {
+        let m = motion;
+        let q = m.orientation.quaternion().coords;
+        let values = q.iter().chain(&m.acceleration).chain(&m.angular_velocity);
+        let motion =
+            values.chain(&m.angular_acceleration).chain(&m.gravity).map(|x| x.to_bits()).collect();
+        let state = state.to_vec().iter().map(|x| x.to_bits()).collect();
+        WindowKey { state, motion, h: h.to_bits() }
+    }
 }
 
 impl Clone for AncfLiquid {
@@ -114,6 +144,7 @@ impl Clone for AncfLiquid {
             body: self.body.clone(),
             state: self.state.clone(),
             integrator: None,
+            window_matrix: Arc::clone(&self.window_matrix),
         }
     }
 }
@@ -176,7 +207,9 @@ impl AncfLiquid {
         integrator
             .initialize(&mut body, &mut state)
             .map_err(|e| format!("ancf: initialization of the integrator failed: {e}"))?;
-        let liquid = AncfLiquid { setup, params, body, state, integrator: Some(integrator) };
+        let integrator = Some(integrator);
+        let window_matrix = WindowMatrix::default();
+        let liquid = AncfLiquid { setup, params, body, state, integrator, window_matrix };
         Ok(liquid)
     }
 
@@ -188,7 +221,8 @@ impl AncfLiquid {
         let n = dynamics::System::n_q(&body);
         let mut state = State::new(0.0, &vec![0.0; n], &vec![0.0; n], 0);
         state.read_from(saved).map_err(|e| format!("ancf state: {e}"))?;
-        Ok(AncfLiquid { setup, params, body, state, integrator: None })
+        let window_matrix = WindowMatrix::default();
+        Ok(AncfLiquid { setup, params, body, state, integrator: None, window_matrix })
     }
 
     /// Length of [`AncfLiquid::saved_state`] for `setup`.
@@ -247,13 +281,18 @@ impl AncfLiquid {
         self.state.t = t;
         let h = t_end - t;
         let n = ((h / self.params.h) * (1.0 - 1e-12)).ceil().max(1.0) as usize;
-        let AncfLiquid { body, state, params, integrator, .. } = self;
+        let AncfLiquid { body, state, params, integrator, window_matrix, .. } = self;
         for k in 1..=n {
             let tau = if k == n { h } else { h * k as f64 / n as f64 };
-            body.set_motion(motion_at(tau));
             let target = if k == n { t_end } else { t + tau };
-            let result = liquid_integrator(integrator, body, params)
-                .and_then(|i| i.integrate_to(body, state, target));
+            let result = liquid_integrator(integrator, body, params).and_then(|i| {
+                if k == 1 {
+                    let mut cache = window_matrix.lock().unwrap_or_else(|e| e.into_inner());
+                    start_matrix(i, body, state, &mut cache, motion_at(0.0), target)?;
+                }
+                body.set_motion(motion_at(tau));
+                i.integrate_to(body, state, target)
+            });
             match result {
                 Ok(_) => {}
                 Err(e @ Error::NewtonFailure { .. }) => {
@@ -295,6 +334,34 @@ pub enum AdvanceError {
     Discard(String),
     /// Anything else.
     Invalid(String),
+}
+
+/// Gives the window's first sub-step its Newton matrix: the one evaluated at the
+/// predictor under the tank motion at the window's start (`start`), which is a
+/// function of the state and the start motion alone. A strongly coupled master
+/// re-steps a window from the same state with inputs that differ only in their slope,
+/// so every re-evaluation reuses the factorization of the first (`cache`), and a
+/// restored state replays bit for bit whether the cache is there or not.
+fn start_matrix(
+    integrator: &mut GeneralizedAlpha,
+    body: &mut LiquidBody,
+    state: &State,
+    cache: &mut Option<(WindowKey, StepMatrix)>,
+    start: TankMotion,
+    target: f64,
+) -> Result<(), Error> {
+    let h = integrator.next_step_size(state, target);
+    let key = WindowKey::new(state, &start, h);
+    if let Some((k, m)) = cache {
+        if *k == key {
+            integrator.set_step_matrix(m.clone());
+            return Ok(());
+        }
+    }
+    body.set_motion(start);
+    integrator.prepare_step_matrix(body, state, h)?;
+    *cache = integrator.step_matrix().map(|m| (key, m));
+    Ok(())
 }
 
 fn liquid_integrator<'a>(

@@ -310,3 +310,45 @@ fn ancf_response_is_frame_invariant() {
     // Reached 5.1e-12 (force), 4.2e-13, 1.5e-16 m, 3.4e-13 J: rounding.
     assert!(errors.iter().all(|e| *e < 1e-11), "{errors:?}");
 }
+
+/// A strongly coupled master re-steps a window from a restored state with inputs that
+/// differ only in their slope. The window's first Newton matrix is then a function of
+/// the state and the start inputs, shared by the re-evaluations: a re-evaluation that
+/// reuses it gives, bit for bit, what a fresh instance computing it anew gives, and
+/// the first evaluation replays unchanged after others. The inputs turn the tank (yaw
+/// rate), because the matrix sees the motion only through ω and α.
+#[test]
+fn re_evaluated_windows_share_their_matrix_and_stay_bitwise() {
+    let inputs = [real("tank.a[2]"), real("tank.w[3]")];
+    let h = 0.02;
+    let set = |i: &mut Instance<FluidModel>, at: [f64; 2], slope: [f64; 2]| {
+        i.set_real(&inputs, &at).unwrap();
+        i.set_input_derivatives(&inputs, &[1, 1], &slope).unwrap();
+    };
+    let mut a = initialized(FIDELITY_ANCF, LATERAL_MESH);
+    for n in 0..3 {
+        set(&mut a, [0.3 * n as f64, 0.02 * n as f64], [15.0, 1.0]);
+        a.do_step(n as f64 * h, h).unwrap();
+    }
+    let start = a.get_state().unwrap();
+    let bytes = a.serialize(start).unwrap();
+    let window = |i: &mut Instance<FluidModel>, slope: f64| {
+        set(i, [0.9, 0.06], [15.0 * slope, slope]);
+        i.do_step(3.0 * h, h).unwrap();
+        let (f, t) = wrench(i);
+        let out: Vec<u64> = f.into_iter().chain(t).map(f64::to_bits).collect();
+        out
+    };
+    let first = window(&mut a, 1.0);
+    a.set_state(start).unwrap();
+    let second = window(&mut a, 3.0);
+    a.set_state(start).unwrap();
+    assert_eq!(window(&mut a, 1.0), first, "the first evaluation replays");
+    assert_ne!(second, first, "a different slope gives a different window");
+    let mut b = initialized(FIDELITY_ANCF, LATERAL_MESH);
+    let restored = b.deserialize(&bytes).unwrap();
+    b.set_state(restored).unwrap();
+    assert_eq!(window(&mut b, 3.0), second, "a fresh instance computes the same");
+    a.free_state(start).unwrap();
+    b.free_state(restored).unwrap();
+}
