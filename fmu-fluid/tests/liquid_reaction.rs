@@ -6,8 +6,9 @@
 //!   do no work in a rigid motion. That holds only if they are objective, and it is
 //!   tested in a box with exact walls and in the truck tank held by contact.
 //! - The coupling rows are the exact derivatives of that wrench by ë, and of the
-//!   residual by the tank's accelerations, in a tilted tank. Both are affine, so
-//!   central differences are exact up to rounding.
+//!   residual by the tank's accelerations, and the rigid mass matrix is minus the
+//!   wrench's derivative by those accelerations, in a tilted tank. All are affine,
+//!   so central differences are exact up to rounding.
 
 mod liquid_common;
 
@@ -147,8 +148,33 @@ fn coupling_rows_are_the_derivatives_of_wrench_and_residual() {
             worst_r = worst_r.max((fd - world[axis % 3]).abs());
         }
     }
+    // −∂W/∂(a, α) in the tank frame is the rigid mass matrix: W is affine in them.
+    let (rigid, mut worst_m) = (body.rigid_mass(&q).unwrap(), 0.0f64);
+    for axis in 0..6 {
+        let mut w = [(Vector3::zeros(), Vector3::zeros()); 2];
+        for (side, sign) in [(0, 1.0), (1, -1.0)] {
+            let mut m = motion;
+            let d = a * Vector3::ith(axis % 3, sign * h);
+            if axis < 3 {
+                m.acceleration += d;
+            } else {
+                m.angular_acceleration += d;
+            }
+            body.set_motion(m);
+            let t = body.inertial_wrench(&x).unwrap().tank;
+            w[side] = (t.force, t.torque);
+        }
+        let fd = [(w[0].0 - w[1].0) / (2.0 * h), (w[0].1 - w[1].1) / (2.0 * h)];
+        for r in 0..6 {
+            worst_m = worst_m.max((fd[r / 3][r % 3] + rigid[(r, axis)]).abs());
+        }
+    }
+    let mass = body.mass().total();
     println!(
-        "coupling rows: ∂W/∂ë {worst_w:.1e}, ∂r/∂(a, α) {worst_r:.1e} (rows up to {scale:.1} kg)"
+        "coupling rows: ∂W/∂ë {worst_w:.1e}, ∂r/∂(a, α) {worst_r:.1e} (rows up to {scale:.1} \
+         kg); rigid mass {worst_m:.1e} (liquid {mass:.0} kg)"
     );
     assert!(worst_w < 2e-12 * scale && worst_r < 1e-12 * scale, "{worst_w} {worst_r}");
+    assert!((rigid[(0, 0)] - mass).abs() < 1e-12 * mass, "{} vs {mass}", rigid[(0, 0)]);
+    assert!(worst_m < 5e-13 * mass, "rigid mass {worst_m:e}");
 }

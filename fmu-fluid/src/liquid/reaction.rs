@@ -28,11 +28,11 @@
 //! keeps the added mass of the liquid on the vehicle's side of the matrix.
 
 use dynamics::Point;
-use nalgebra::Vector3;
+use nalgebra::{Matrix6, Vector3, Vector6};
 
 use super::body::LiquidBody;
 use super::error::LiquidError;
-use super::wrench::{generalized_wrench, LiquidWrench, Wrench};
+use super::wrench::{generalized_wrench, is_position, LiquidWrench, Wrench};
 
 /// A free coordinate's coupling with the tank's rigid motion, tank frame.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -62,6 +62,35 @@ impl LiquidBody {
 
     /// Each free coordinate's [`RigidCoupling`] at free coordinates `q`.
     pub fn rigid_coupling(&self, q: &[f64]) -> Result<Vec<RigidCoupling>, LiquidError> {
+        let rows = self.coupling_rows(q)?;
+        let free = self.dofs().free().iter().enumerate();
+        Ok(free.map(|(free, &g)| RigidCoupling { free, ..rows[g] }).collect())
+    }
+
+    /// The liquid's mass matrix as a rigid body of its current shape, about the tank
+    /// origin, tank frame: M_r = Σ_g φ_g c_gᵀ over all coordinates g, with φ_g the
+    /// coordinate's share in the wrench (e_k at a position, and e_I × e_k) and c_g its
+    /// [`RigidCoupling`]. It is exactly −∂W/∂(a, α) of [`LiquidBody::inertial_wrench`]
+    /// (tank frame; the wrench is affine in the accelerations): the added mass the
+    /// liquid puts on whatever carries the tank.
+    pub fn rigid_mass(&self, q: &[f64]) -> Result<Matrix6<f64>, LiquidError> {
+        let rows = self.coupling_rows(q)?;
+        let e = self.global_coordinates(q);
+        let mut m = Matrix6::zeros();
+        for (g, c) in rows.iter().enumerate() {
+            let (i, k) = (g / 3, g % 3);
+            let axis = Vector3::ith(k, 1.0);
+            let position = if is_position(i) { axis } else { Vector3::zeros() };
+            let lever = Vector3::from_column_slice(&e[3 * i..3 * i + 3]).cross(&axis);
+            let phi = Vector6::from_iterator(position.iter().chain(lever.iter()).copied());
+            let c = Vector6::from_iterator(c.force.iter().chain(c.torque.iter()).copied());
+            m += phi * c.transpose();
+        }
+        Ok(m)
+    }
+
+    /// The coupling of every global coordinate (`free` unset) at free coordinates `q`.
+    fn coupling_rows(&self, q: &[f64]) -> Result<Vec<RigidCoupling>, LiquidError> {
         let n = self.dofs().free_count();
         if q.len() != n {
             return Err(LiquidError::Length { what: "q", got: q.len(), expected: n });
@@ -70,11 +99,11 @@ impl LiquidBody {
         let mut e_bar = vec![0.0; e.len()];
         self.mass().scalar().apply_kron_identity(&e, &mut e_bar);
         let m_hat = self.mass().vector();
-        let rows = self.dofs().free().iter().enumerate().map(|(free, &g)| {
+        let rows = (0..e.len()).map(|g| {
             let (j, k) = (g / 3, g % 3);
             let axis = Vector3::ith(k, 1.0);
             let e_j = Vector3::from_column_slice(&e_bar[3 * j..3 * j + 3]);
-            RigidCoupling { free, force: axis * m_hat[j], torque: e_j.cross(&axis) }
+            RigidCoupling { free: usize::MAX, force: axis * m_hat[j], torque: e_j.cross(&axis) }
         });
         Ok(rows.collect())
     }

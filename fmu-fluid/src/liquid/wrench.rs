@@ -55,13 +55,19 @@ pub struct LiquidWrench {
     pub world: Wrench,
 }
 
+/// Whether scalar index `i` is a node's position (slot 0 of its four: the position and
+/// three gradients), whose shape functions sum to one.
+pub(super) fn is_position(i: usize) -> bool {
+    i.is_multiple_of(4)
+}
+
 /// Resultant and moment about the origin of the generalized force `q` at coordinates
 /// `e` (global layout), counting only the coordinates for which `include` holds.
 pub fn generalized_wrench(e: &[f64], q: &[f64], include: impl Fn(usize) -> bool) -> Wrench {
     let mut w = Wrench::default();
     for i in 0..e.len() / 3 {
         let qi = Vector3::from_fn(|a, _| if include(3 * i + a) { q[3 * i + a] } else { 0.0 });
-        if i % 4 == 0 {
+        if is_position(i) {
             w.force += qi;
         }
         w.torque += Vector3::from_column_slice(&e[3 * i..3 * i + 3]).cross(&qi);

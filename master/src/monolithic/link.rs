@@ -200,7 +200,13 @@ impl Link<LiquidBody, Carrier> for TankLink {
                 jac.add(Block::Mass, col, row.free, by_liquid[j]);
             }
         }
-        let added = -(g * wrench_by_tank_acceleration(a, &xa)? * l);
+        // ∂W/∂(a, α) in the world: −R M_r Rᵀ with R = diag(A, A).
+        let r = rot.to_rotation_matrix().into_inner();
+        let mut rot6 = Matrix6::zeros();
+        rot6.fixed_view_mut::<3, 3>(0, 0).copy_from(&r);
+        rot6.fixed_view_mut::<3, 3>(3, 3).copy_from(&r);
+        let rigid = a.rigid_mass(xa.q).map_err(liquid_error)?;
+        let added = g * (rot6 * rigid * rot6.transpose()) * l;
         for (i, &row) in sprung.iter().enumerate() {
             for (j, &col) in sprung.iter().enumerate() {
                 jac.add(Block::Mass, row, col, added[(i, j)]);
@@ -208,29 +214,4 @@ impl Link<LiquidBody, Carrier> for TankLink {
         }
         Ok(Blocks::ALL)
     }
-}
-
-/// ∂W/∂(a, α) of the momentum-balance wrench (world), by unit changes of the tank's
-/// accelerations: exact, W being affine in them. The body's motion is restored.
-fn wrench_by_tank_acceleration(a: &LiquidBody, x: &Point) -> Result<Matrix6<f64>, ModelError> {
-    let mut body = a.clone();
-    let motion = *a.motion();
-    let mut wrench = |m: TankMotion| -> Result<SVector<f64, 6>, ModelError> {
-        body.set_motion(m);
-        let w = body.inertial_wrench(x).map_err(liquid_error)?.world;
-        Ok(SVector::<f64, 6>::from_iterator(w.force.iter().chain(w.torque.iter()).copied()))
-    };
-    let base = wrench(motion)?;
-    let mut g = Matrix6::zeros();
-    for k in 0..6 {
-        let mut m = motion;
-        let unit = Vector3::ith(k % 3, 1.0);
-        if k < 3 {
-            m.acceleration += unit;
-        } else {
-            m.angular_acceleration += unit;
-        }
-        g.set_column(k, &(wrench(m)? - base));
-    }
-    Ok(g)
 }
