@@ -9,7 +9,7 @@
 //!
 //! The tangent's cross blocks are the mass coupling: ∂r_liquid/∂v̇_truck (through the
 //! tank frame's accelerations, L = ∂(a, α)/∂v̇) and ∂r_truck/∂ë_liquid (through the
-//! truck's load map G = ∂Q/∂W), plus the liquid's added mass on the tank body, G ∂W/∂(a, α) L.
+//! truck's load map G = ∂Q/∂W), plus the liquid's added mass on the tank body, −G ∂W/∂(a, α) L = G R M_r Rᵀ L with M_r its rigid mass matrix (R = diag(A, A)).
 //! On the constraint manifold G is Lᵀ and the coupling symmetric; off it, G and Lᵀ differ
 //! along the Euler parameters' normalization, and Newton needs the residual's own G. They are exact (checked in the tests). Without them Newton would see a
 //! tank that does not feel the liquid's inertia. That is the added-mass instability
