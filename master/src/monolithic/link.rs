@@ -7,17 +7,22 @@
 //! in the accelerations of both parts. At a converged step it equals the contact
 //! form that fluid.fmu outputs.
 //!
-//! The tangent's cross blocks are the mass coupling: ∂r_liquid/∂v̇_truck (through the
-//! tank frame's accelerations, L = ∂(a, α)/∂v̇) and ∂r_truck/∂ë_liquid (through the
-//! truck's load map G = ∂Q/∂W), plus the liquid's added mass on the tank body, −G ∂W/∂(a, α) L = G R M_r Rᵀ L with M_r its rigid mass matrix (R = diag(A, A)).
-//! On the constraint manifold G is Lᵀ and the coupling symmetric; off it, G and Lᵀ differ
-//! along the Euler parameters' normalization, and Newton needs the residual's own G. They are exact (checked in the tests). Without them Newton would see a
-//! tank that does not feel the liquid's inertia. That is the added-mass instability
-//! of partitioned coupling, and it makes the matrix singular once the liquid outweighs
-//! the tank. The cross stiffness and damping left out are the turning of gravity and of
-//! the lever arm with the tank's rotation, and the Coriolis load. They weigh β'·(m g)
-//! and γ'·(2 m ω) against the mass m, a few 1e-4 at 5 ms steps. Newton then converges
-//! a little more slowly to the same solution, since the residual is complete.
+//! The tangent's cross blocks are the mass coupling, exact (checked in the tests):
+//!
+//! - ∂r_liquid/∂v̇_truck, through the tank frame's accelerations, L = ∂(a, α)/∂v̇;
+//! - ∂r_truck/∂ë_liquid, through the truck's load map G = ∂Q/∂W;
+//! - the liquid's added mass on the tank body, −G ∂W/∂(a, α) L = G R M_r Rᵀ L, with
+//!   M_r its rigid mass matrix and R = diag(A, A).
+//!
+//! On the constraint manifold G is Lᵀ and the coupling symmetric; off it, G and Lᵀ
+//! differ along the Euler parameters' normalization, and Newton needs the residual's
+//! own G. Without these blocks Newton would see a tank that does not feel the liquid's
+//! inertia. That is the added-mass instability of partitioned coupling, and it makes
+//! the matrix singular once the liquid outweighs the tank. The cross stiffness and
+//! damping left out are the turning of gravity and of the lever arm with the tank's
+//! rotation, and the Coriolis load. They weigh β'·(m g) and γ'·(2 m ω) against the
+//! mass m, a few 1e-4 at 5 ms steps. Newton then converges a little more slowly to the
+//! same solution, since the residual is complete.
 
 use std::ops::Range;
 
