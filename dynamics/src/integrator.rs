@@ -144,8 +144,16 @@ impl GeneralizedAlpha {
     /// The size of the next sub-step [`GeneralizedAlpha::integrate_to`] would take
     /// from `state` towards `t_end`.
     pub fn next_step_size(&self, state: &State, t_end: f64) -> f64 {
-        let h = if state.h > 0.0 && state.h.is_finite() { state.h } else { self.params.h };
-        self.sub_step(h.min(self.params.h), t_end - state.t).0
+        self.sub_step(self.controller_step(state).min(self.params.h), t_end - state.t).0
+    }
+
+    /// The step the controller will try next: the state's, or the nominal one.
+    fn controller_step(&self, state: &State) -> f64 {
+        if state.h > 0.0 && state.h.is_finite() {
+            state.h
+        } else {
+            self.params.h
+        }
     }
 
     /// Advances `state` to exactly `t_end` (bitwise) in sub-steps of at most h.
@@ -166,9 +174,7 @@ impl GeneralizedAlpha {
         self.check_state(sys, state, t_end)?;
         let mut report = Report::empty();
         let factorizations = self.stats.factorizations;
-        if !(state.h > 0.0 && state.h.is_finite()) {
-            state.h = self.params.h;
-        }
+        state.h = self.controller_step(state);
         // Times of a run of equal steps are t_base + k h, not a running sum.
         let mut base = (state.t, 0u32, f64::NAN);
         while state.t < t_end {
