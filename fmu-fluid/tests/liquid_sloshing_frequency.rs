@@ -21,8 +21,8 @@
 mod liquid_common;
 
 use dynamics::Block;
-use fluid::liquid::{LiquidBody, LiquidParams, STANDARD_GRAVITY};
-use liquid_common::{at_rest, box_body, hydrostatic, LENGTH};
+use fluid::liquid::{LiquidBody, LiquidParams, WallConditions, STANDARD_GRAVITY};
+use liquid_common::{at_rest, box_body, box_body_ffr, hydrostatic, LENGTH};
 use nalgebra::{DMatrix, DVector};
 
 /// What the eigen-analysis of one mesh found.
@@ -38,6 +38,8 @@ struct Spectrum {
     negative: usize,
     /// Modes strictly between the near-zero ones and the sloshing mode.
     between: usize,
+    /// The smallest ω² over the theory's ω² (negative: a statically unstable mode).
+    lowest: f64,
 }
 
 /// Effective mass of the first mode over the liquid mass, 8 tanh(kh) / (π³ h/L).
@@ -51,15 +53,36 @@ fn theory(depth: f64) -> f64 {
     (STANDARD_GRAVITY * k * (k * depth).tanh()).sqrt()
 }
 
-/// b with Γ = bᵀ φ: m̂_J on the x component of each free coordinate (M ι of the full
-/// system, ι the rigid x translation, since m̂ = M_s u_t).
+/// b with Γ = bᵀ φ: m̂_J on the x component of every global coordinate (M ι, ι the
+/// rigid x translation, since m̂ = M_s u_t), seen by the free coordinates.
 fn x_momentum(body: &LiquidBody) -> DVector<f64> {
-    let (free, m_hat) = (body.dofs().free(), body.mass().vector());
-    DVector::from_fn(free.len(), |f, _| if free[f] % 3 == 0 { m_hat[free[f] / 3] } else { 0.0 })
+    let m_hat = body.mass().vector();
+    let global: Vec<f64> =
+        (0..3 * m_hat.len()).map(|g| if g % 3 == 0 { m_hat[g / 3] } else { 0.0 }).collect();
+    DVector::from_vec(body.free_force(&global))
+}
+
+/// The box's liquid in ANCF coordinates (walls as fixed coordinates) or ANCF/FFR ones.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Coordinates {
+    Ancf,
+    Ffr(WallConditions),
 }
 
 fn spectrum(depth: f64, counts: [usize; 3], params: LiquidParams) -> Spectrum {
-    let mut body = box_body(depth, counts, params);
+    spectrum_of(depth, counts, params, Coordinates::Ancf)
+}
+
+fn spectrum_of(
+    depth: f64,
+    counts: [usize; 3],
+    params: LiquidParams,
+    coordinates: Coordinates,
+) -> Spectrum {
+    let mut body = match coordinates {
+        Coordinates::Ancf => box_body(depth, counts, params),
+        Coordinates::Ffr(walls) => box_body_ffr(depth, counts, params, walls),
+    };
     let (q, _) = hydrostatic(&mut body);
     let zero = vec![0.0; q.len()];
     let mats = body.matrices(&at_rest(&q, &zero)).unwrap();
@@ -94,24 +117,46 @@ fn classify(
     let negative = values.iter().filter(|v| **v <= -threshold).count()
         + values.iter().filter(|v| **v < 0.0 && v.abs() < threshold).count();
     let between = values.iter().filter(|v| **v >= threshold && **v < lambda).count();
-    Spectrum { omega: lambda.sqrt(), mass_fraction: fraction(slosh), near_zero, negative, between }
+    let lowest = values.min() / (omega_th * omega_th);
+    Spectrum {
+        omega: lambda.sqrt(),
+        mass_fraction: fraction(slosh),
+        near_zero,
+        negative,
+        between,
+        lowest,
+    }
 }
 
 fn study(depth: f64, meshes: &[[usize; 3]], tolerance: &[f64]) {
+    study_with(depth, meshes, tolerance, Coordinates::Ancf, LiquidParams::default());
+}
+
+fn study_with(
+    depth: f64,
+    meshes: &[[usize; 3]],
+    tolerance: &[f64],
+    coordinates: Coordinates,
+    p: LiquidParams,
+) {
     let omega_th = theory(depth);
     for (counts, tol) in meshes.iter().zip(tolerance) {
-        let s = spectrum(depth, *counts, LiquidParams::default());
+        let s = spectrum_of(depth, *counts, p, coordinates);
         let error = s.omega / omega_th - 1.0;
         eprintln!(
-            "depth {depth} m, mesh {counts:?}: ω = {:.5} rad/s vs theory {omega_th:.5} (error {:+.3} %), \
-             effective mass {:.3} m (theory {:.3}); {} near-zero modes ({} with ω² < 0), {} modes between",
+            "{coordinates:?}, penalty order {} mean {}, depth {depth} m, mesh {counts:?}: ω = {:.5} rad/s vs theory \
+             {omega_th:.5} (error {:+.3} %), effective mass {:.3} m (theory {:.3}); {} \
+             near-zero modes ({} with ω² < 0), {} modes between, lowest ω²/ω_th² {:.2e}",
+            p.penalty_order,
+            p.mean_dilatation,
             s.omega,
             100.0 * error,
             s.mass_fraction,
             theory_mass_fraction(depth),
             s.near_zero,
             s.negative,
-            s.between
+            s.between,
+            s.lowest
         );
         assert!(error.abs() < *tol, "mesh {counts:?}: error {error:e} above {tol}");
         let mass_error = s.mass_fraction / theory_mass_fraction(depth) - 1.0;
@@ -161,5 +206,45 @@ fn refinement_table() {
             "penalty {order}^3 points: ω error {:+.3} %, {s:?}",
             100.0 * (s.omega / theory(0.5) - 1.0)
         );
+    }
+}
+
+/// ANCF/FFR coordinates (thesis Ch. 4) with the walls held exactly: their coordinates
+/// are a subspace of the ANCF walls-only ones (the in-plane gradients only turn about
+/// the wall normal), so by Rayleigh–Ritz the sloshing mode cannot fall below ANCF's on
+/// the same mesh. It does not come near the theory: the gradients cannot stretch, and
+/// the pointwise penalty then locks the isochoric sloshing shape. Measured ω/ω_th at
+/// depth 0.5 m: 31.8 (2×1×1), 44.9 (4×1×2), 68.9 (8×1×4), rising under refinement.
+#[test]
+fn ffr_exact_walls_bound_the_ancf_mode_from_above_and_lock() {
+    let depth = 0.5;
+    for (counts, ratio) in [([2, 1, 1], 31.8), ([4, 1, 2], 44.9)] {
+        let p = LiquidParams::default();
+        let ffr = spectrum_of(depth, counts, p, Coordinates::Ffr(WallConditions::Exact));
+        let ancf = spectrum_of(depth, counts, p, Coordinates::Ancf);
+        eprintln!("{counts:?}: ANCF/FFR ω = {:.3} rad/s, ANCF {:.4}", ffr.omega, ancf.omega);
+        assert!(ffr.omega > ancf.omega, "{counts:?}: {ffr:?} below {ancf:?}");
+        let measured = ffr.omega / theory(depth);
+        assert!((measured / ratio - 1.0).abs() < 2e-3, "{counts:?}: ω/ω_th {measured}");
+        assert!(ffr.lowest > 0.0, "{counts:?}: an unstable mode {ffr:?}");
+    }
+}
+
+/// The ANCF/FFR study behind docs/validation.md: both wall conditions, the pointwise
+/// and the mean-dilatation penalty, under refinement. `cargo test --release -p
+/// fmu-fluid --test liquid_sloshing_frequency ffr_refinement_table -- --ignored
+/// --nocapture`.
+#[test]
+#[ignore = "a minute in release: dense eigen-solves of up to 1,800 coordinates"]
+fn ffr_refinement_table() {
+    let meshes = [[2, 1, 1], [4, 1, 2], [8, 1, 4], [12, 1, 6], [16, 1, 8], [24, 1, 8]];
+    let loose = [f64::INFINITY; 6];
+    for walls in [WallConditions::Exact, WallConditions::Translations] {
+        for mean_dilatation in [false, true] {
+            let p = LiquidParams { mean_dilatation, ..LiquidParams::default() };
+            for depth in [0.5, 0.2] {
+                study_with(depth, &meshes, &loose, Coordinates::Ffr(walls), p);
+            }
+        }
     }
 }

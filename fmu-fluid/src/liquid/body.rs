@@ -24,10 +24,11 @@ use nalgebra::Vector3;
 use super::assembly::{BlockSink, Triplets};
 use super::contact::{Contact, ContactSummary};
 use super::error::LiquidError;
+use super::ffr::{FfrBasis, WallConditions};
 use super::internal::{add_element_force, InternalCoefficients};
 use super::internal_tangent::{element_tangent, TangentScratch};
 use super::mass::GlobalMass;
-use super::mesh::{BoxMesh, Mesh};
+use super::mesh::{BoxMesh, Mesh, NODE_DOFS};
 use super::motion::TankMotion;
 use super::params::LiquidParams;
 use super::walls::{Dofs, FIXED};
@@ -71,6 +72,9 @@ pub struct LiquidBody {
     passes: Vec<Pass>,
     element_free: Vec<[usize; COORDINATE_COUNT]>,
     contact: Option<Contact>,
+    /// ANCF/FFR coordinates (fidelity ancf-ffr): the integrator's q are the basis's,
+    /// and `dofs` leaves every ANCF coordinate free.
+    ffr: Option<FfrBasis>,
     work: Work,
 }
 
@@ -81,7 +85,7 @@ fn quadratures(mesh: &Mesh, order: usize) -> Result<Vec<ElementQuadrature>, Liqu
 impl LiquidBody {
     /// The liquid of `mesh` with the coordinates fixed by `dofs`.
     pub fn new(mesh: Mesh, dofs: Dofs, params: LiquidParams) -> Result<LiquidBody, LiquidError> {
-        Self::build(mesh, dofs, params, None)
+        Self::build(mesh, dofs, params, None, None)
     }
 
     /// The liquid of `mesh` held by the penalty `contact` (built for this mesh) and by
@@ -99,7 +103,35 @@ impl LiquidBody {
                 expected: mesh.element_count(),
             });
         }
-        Self::build(mesh, dofs, params, Some(contact))
+        Self::build(mesh, dofs, params, Some(contact), None)
+    }
+
+    /// The liquid of `mesh` in the ANCF/FFR coordinates of `basis` (built for this
+    /// mesh, with its walls), held also by the penalty `contact` if given.
+    pub fn ffr(
+        mesh: Mesh,
+        basis: FfrBasis,
+        params: LiquidParams,
+        contact: Option<Contact>,
+    ) -> Result<LiquidBody, LiquidError> {
+        if basis.global_count() != mesh.coordinate_count() {
+            return Err(LiquidError::Length {
+                what: "ffr basis coordinates",
+                got: basis.global_count(),
+                expected: mesh.coordinate_count(),
+            });
+        }
+        if let Some(c) = &contact {
+            if c.element_count() != mesh.element_count() {
+                return Err(LiquidError::Length {
+                    what: "contact elements",
+                    got: c.element_count(),
+                    expected: mesh.element_count(),
+                });
+            }
+        }
+        let dofs = Dofs::from_mask(&vec![false; mesh.coordinate_count()]);
+        Self::build(mesh, dofs, params, contact, Some(basis))
     }
 
     fn build(
@@ -107,6 +139,7 @@ impl LiquidBody {
         dofs: Dofs,
         params: LiquidParams,
         contact: Option<Contact>,
+        mut ffr: Option<FfrBasis>,
     ) -> Result<LiquidBody, LiquidError> {
         params.validate()?;
         if dofs.global_count() != mesh.coordinate_count() {
@@ -118,6 +151,9 @@ impl LiquidBody {
         }
         let mass =
             GlobalMass::assemble(&mesh, &quadratures(&mesh, params.mass_order)?, params.density);
+        if let Some(b) = &mut ffr {
+            b.set_mass(mass.scalar());
+        }
         let passes = Self::passes(&mesh, &params)?;
         let max_points =
             passes.iter().flat_map(|p| &p.quadratures).map(|q| q.points().len()).max().unwrap_or(1);
@@ -147,6 +183,7 @@ impl LiquidBody {
             passes,
             element_free,
             contact,
+            ffr,
             work,
         })
     }
@@ -158,12 +195,38 @@ impl LiquidBody {
         LiquidBody::new(mesh, dofs, params)
     }
 
+    /// The liquid block of a box tank in ANCF/FFR coordinates, the five walls held by
+    /// the reference `conditions` of [`super::ffr`].
+    pub fn box_tank_ffr(
+        block: &BoxMesh,
+        params: LiquidParams,
+        conditions: WallConditions,
+    ) -> Result<LiquidBody, LiquidError> {
+        let mesh = block.build()?;
+        let basis = FfrBasis::new(&mesh, &block.walls(), conditions, WALL_TOLERANCE)?;
+        LiquidBody::ffr(mesh, basis, params, None)
+    }
+
+    /// The ANCF/FFR basis, if the body uses those coordinates.
+    pub fn ffr_basis(&self) -> Option<&FfrBasis> {
+        self.ffr.as_ref()
+    }
+
+    /// Number of coordinates the integrator sees (free ANCF or free ANCF/FFR ones).
+    pub fn free_count(&self) -> usize {
+        match &self.ffr {
+            Some(b) => b.count(),
+            None => self.dofs.free_count(),
+        }
+    }
+
     /// The penalty pass and, if its order differs, a separate viscous pass.
     fn passes(mesh: &Mesh, p: &LiquidParams) -> Result<Vec<Pass>, LiquidError> {
         let penalty = InternalCoefficients {
             bulk_penalty: p.bulk_penalty,
             volume_damping: p.volume_damping,
             viscosity: 0.0,
+            mean_dilatation: p.mean_dilatation,
         };
         let mut first =
             Pass { coefficients: penalty, quadratures: quadratures(mesh, p.penalty_order)? };
@@ -172,7 +235,7 @@ impl LiquidBody {
             return Ok(vec![first]);
         }
         let viscous =
-            InternalCoefficients { bulk_penalty: 0.0, volume_damping: 0.0, viscosity: p.viscosity };
+            InternalCoefficients { viscosity: p.viscosity, ..InternalCoefficients::default() };
         Ok(vec![
             first,
             Pass { coefficients: viscous, quadratures: quadratures(mesh, p.viscous_order)? },
@@ -190,7 +253,7 @@ impl LiquidBody {
         &self.mesh
     }
 
-    /// Free and fixed coordinates.
+    /// Free and fixed ANCF coordinates (all free in ANCF/FFR coordinates).
     pub fn dofs(&self) -> &Dofs {
         &self.dofs
     }
@@ -228,27 +291,59 @@ impl LiquidBody {
 
     /// The free coordinates of the stress-free reference configuration.
     pub fn reference_coordinates(&self) -> Vec<f64> {
-        let mut q = vec![0.0; self.dofs.free_count()];
-        self.dofs.restrict(self.mesh.reference(), &mut q);
+        let mut q = vec![0.0; self.free_count()];
+        if self.ffr.is_none() {
+            self.dofs.restrict(self.mesh.reference(), &mut q);
+        }
         q
     }
 
     /// All global coordinates for free coordinates `q` (fixed ones at reference).
     pub fn global_coordinates(&self, q: &[f64]) -> Vec<f64> {
         let mut e = self.mesh.reference().to_vec();
-        self.dofs.expand(q, &mut e);
+        match &self.ffr {
+            Some(b) => b.expand(q, &mut e),
+            None => self.dofs.expand(q, &mut e),
+        }
         e
+    }
+
+    /// All global velocities for free velocities `v` (fixed ones zero).
+    pub fn global_velocities(&self, v: &[f64]) -> Vec<f64> {
+        let mut e_dot = vec![0.0; self.mesh.coordinate_count()];
+        match &self.ffr {
+            Some(b) => b.expand_rate(v, &mut e_dot),
+            None => self.dofs.expand(v, &mut e_dot),
+        }
+        e_dot
+    }
+
+    /// The free components of a generalized force over all global coordinates: Bᵀ f
+    /// (the fixed rows dropped, or projected on the ANCF/FFR coordinates).
+    pub fn free_force(&self, global: &[f64]) -> Vec<f64> {
+        let mut f = vec![0.0; self.free_count()];
+        match &self.ffr {
+            Some(b) => b.restrict(global, &mut f),
+            None => self.dofs.restrict(global, &mut f),
+        }
+        f
     }
 
     /// Loads the point into the global scratch vectors.
     pub(super) fn load(&mut self, x: &Point) -> Result<(), LiquidError> {
-        let n = self.dofs.free_count();
+        let n = self.free_count();
         for (what, len) in [("q", x.q.len()), ("v", x.v.len()), ("vdot", x.vdot.len())] {
             if len != n {
                 return Err(LiquidError::Length { what, got: len, expected: n });
             }
         }
         let w = &mut self.work;
+        if let Some(b) = &self.ffr {
+            b.expand(x.q, &mut w.e);
+            b.expand_rate(x.v, &mut w.e_dot);
+            b.expand_rate(x.vdot, &mut w.e_ddot);
+            return Ok(());
+        }
         self.dofs.expand(x.q, &mut w.e);
         self.dofs.expand(x.v, &mut w.e_dot);
         self.dofs.expand(x.vdot, &mut w.e_ddot);
@@ -320,6 +415,12 @@ impl LiquidBody {
     /// M_s ⊗ I3, M_s ⊗ 2ω̃ and M_s ⊗ (α̃ + ω̃ω̃) on the free coordinates.
     fn assemble_inertia(&self, sink: &mut impl BlockSink) {
         let loads = self.motion.frame_loads();
+        if let Some(b) = &self.ffr {
+            let blocks = [Block::Mass, Block::Damping, Block::Stiffness];
+            let xs = [nalgebra::Matrix3::identity(), loads.coriolis, loads.transport];
+            b.project_mass(&xs, |which, i, j, v| sink.add(blocks[which], i, j, v));
+            return;
+        }
         let scalar = self.mass.scalar();
         for i in 0..scalar.dim() {
             for (j, m) in scalar.row(i) {
@@ -363,6 +464,10 @@ impl LiquidBody {
     }
 
     fn scatter_element(&self, el: usize, sink: &mut impl BlockSink) {
+        if let Some(b) = &self.ffr {
+            self.scatter_element_ffr(b, el, sink);
+            return;
+        }
         let map = &self.element_free[el];
         let (k, d) = (&self.work.tangent.stiffness, &self.work.tangent.damping);
         for (lj, &fj) in map.iter().enumerate().filter(|(_, &f)| f != FIXED) {
@@ -373,9 +478,32 @@ impl LiquidBody {
         }
     }
 
+    /// Bᵀ K B and Bᵀ D B of element `el`, node pair by node pair.
+    fn scatter_element_ffr(&self, b: &FfrBasis, el: usize, sink: &mut impl BlockSink) {
+        let nodes = self.mesh.element_nodes(el);
+        let (k, d) = (&self.work.tangent.stiffness, &self.work.tangent.damping);
+        for (li, &ni) in nodes.iter().enumerate() {
+            for (lj, &nj) in nodes.iter().enumerate() {
+                let (ri, rj) = (NODE_DOFS * li, NODE_DOFS * lj);
+                b.project_pair(
+                    ni,
+                    nj,
+                    |p, s| k[(ri + p, rj + s)],
+                    |i, j, v| sink.add(Block::Stiffness, i, j, v),
+                );
+                b.project_pair(
+                    ni,
+                    nj,
+                    |p, s| d[(ri + p, rj + s)],
+                    |i, j, v| sink.add(Block::Damping, i, j, v),
+                );
+            }
+        }
+    }
+
     /// M, D and K at `x` as triplets (static solves, eigen-analyses).
     pub fn matrices(&mut self, x: &Point) -> Result<Triplets, LiquidError> {
-        let mut t = Triplets::new(self.dofs.free_count());
+        let mut t = Triplets::new(self.free_count());
         self.assemble(x, &mut t)?;
         Ok(t)
     }
@@ -390,7 +518,10 @@ impl LiquidBody {
     pub fn wrench(&mut self, x: &Point) -> Result<LiquidWrench, LiquidError> {
         self.global_residual(x)?;
         let dofs = &self.dofs;
-        let walls = generalized_wrench(&self.work.e, &self.work.r, |g| dofs.is_fixed(g));
+        let walls = match &self.ffr {
+            Some(b) => b.wall_wrench(&self.work.e, &self.work.r),
+            None => generalized_wrench(&self.work.e, &self.work.r, |g| dofs.is_fixed(g)),
+        };
         let on_liquid = walls + self.work.contact_wrench;
         let tank = -on_liquid;
         let world = super::wrench::Wrench {
@@ -403,16 +534,30 @@ impl LiquidBody {
 
 impl System for LiquidBody {
     fn n_q(&self) -> usize {
-        self.dofs.free_count()
+        self.free_count()
     }
 
     fn residual(&mut self, _t: f64, x: &Point, r: &mut [f64]) -> Result<(), ModelError> {
         self.global_residual(x)?;
-        self.dofs.restrict(&self.work.r, r);
+        match &self.ffr {
+            Some(b) => b.restrict(&self.work.r, r),
+            None => self.dofs.restrict(&self.work.r, r),
+        }
         Ok(())
     }
 
     fn pattern(&self, p: &mut Pattern) {
+        if let Some(b) = &self.ffr {
+            for el in 0..self.mesh.element_count() {
+                let nodes = self.mesh.element_nodes(el);
+                for &ni in nodes {
+                    for &nj in nodes {
+                        b.pair_indices(ni, nj, |i, j| p.qq(i, j));
+                    }
+                }
+            }
+            return;
+        }
         for map in &self.element_free {
             for &fj in map.iter().filter(|&&f| f != FIXED) {
                 for &fi in map.iter().filter(|&&f| f != FIXED) {

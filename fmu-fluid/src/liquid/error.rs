@@ -24,6 +24,9 @@ pub enum LiquidError {
     /// The static equilibrium iteration did not reach its tolerance.
     #[error("static equilibrium not reached after {iterations} iterations: residual {residual:e} N (tolerance {tolerance:e} N)")]
     NotSettled { iterations: usize, residual: f64, tolerance: f64 },
+    /// An operation the body's coordinates do not support.
+    #[error("{0}")]
+    Unsupported(String),
     /// The sparse LU of the static iteration failed.
     #[error("sparse solve failed: {0}")]
     Solver(String),

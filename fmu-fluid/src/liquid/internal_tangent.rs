@@ -14,6 +14,13 @@
 //!   viscous:            D += 2μ J w [ ½ (HHᵀ) ⊗ I3 + ½ Π(uuᵀ) − ⅓ uuᵀ ]
 //! ```
 //!
+//! With `mean_dilatation` (π̄ = k(J̄−1) + cJ̄̇ of the element, see [`super::internal`];
+//! H = Σ w J u = V0 ∂J̄/∂e, Z = Σ w z = V0 ∂J̄̇/∂e) the penalty blocks are instead
+//!
+//! ```text
+//!   K += π̄ Σ w J (uuᵀ − Π uuᵀ) + H (k H + c Z)ᵀ / V0,     D += c H Hᵀ / V0
+//! ```
+//!
 //! The viscous stiffness ∂Q_v/∂e is neglected: it is of order μ |L| w |h|², against
 //! the penalty's k w |h|² and the prestress p w |h|²; for water (μ = 1e-3 Pa·s) at the
 //! strain rates of sloshing (|L| ≲ 10/s) that is below 1e-6 of the prestress alone, so
@@ -28,7 +35,7 @@ use faer::linalg::matmul::matmul;
 use faer::{Accum, Mat, MatMut, MatRef, Par};
 use nalgebra::{Matrix3, SMatrix};
 
-use super::internal::{InternalCoefficients, Inverted, PointKinematics};
+use super::internal::{mean_penalty_stress, InternalCoefficients, Inverted, PointKinematics};
 use crate::ancf::{ElementCoordinates, ElementQuadrature, COORDINATE_COUNT, SHAPE_COUNT};
 
 const N: usize = COORDINATE_COUNT;
@@ -46,6 +53,9 @@ pub struct TangentScratch {
     pub stiffness: Mat<f64>,
     /// D = −∂Q/∂ė of the element (96×96).
     pub damping: Mat<f64>,
+    /// H and Z of the mean-dilatation penalty (module doc).
+    mean_h: Mat<f64>,
+    mean_z: Mat<f64>,
 }
 
 impl TangentScratch {
@@ -60,6 +70,8 @@ impl TangentScratch {
             hh: Mat::zeros(SHAPE_COUNT, SHAPE_COUNT),
             stiffness: Mat::zeros(N, N),
             damping: Mat::zeros(N, N),
+            mean_h: Mat::zeros(N, 1),
+            mean_z: Mat::zeros(N, 1),
         }
     }
 
@@ -90,10 +102,13 @@ pub fn element_tangent(
         "tangent scratch sized for {} points, quadrature has {n}",
         s.max_points()
     );
+    let mean = mean_penalty_stress(c, quadrature, e, e_dot)?;
+    s.mean_h.fill(0.0);
+    s.mean_z.fill(0.0);
     for (p, point) in quadrature.points().iter().enumerate() {
         let k = PointKinematics::new(e, e_dot, &point.gradients).map_err(|det| (p, det))?;
         let h = point.gradients * k.inv;
-        fill_point(s, p, c, &k, &h, point.weight);
+        fill_point(s, p, c, &k, &h, point.weight, mean);
     }
     let (u, w) = (s.u.as_ref().subcols(0, n), s.w.as_ref().subcols(0, n));
     matmul(s.products.as_mut(), Accum::Replace, u, w.transpose(), 1.0, Par::Seq);
@@ -105,10 +120,28 @@ pub fn element_tangent(
         matmul(s.hh.as_mut(), Accum::Replace, h, hg.transpose(), 1.0, Par::Seq);
         add_kron_identity(s.damping.as_mut(), s.hh.as_ref());
     }
+    if mean.is_some() {
+        add_mean_dilatation_rank_one(s, c, quadrature.reference_volume());
+    }
     Ok(())
 }
 
-/// Column p of U and W, and columns 3p..3p+3 of H and γH.
+/// K += H (k H + c Z)ᵀ / V0 and D += c H Hᵀ / V0 (module doc).
+fn add_mean_dilatation_rank_one(s: &mut TangentScratch, c: &InternalCoefficients, v0: f64) {
+    for col in 0..N {
+        let (h_col, z_col) = (s.mean_h[(col, 0)], s.mean_z[(col, 0)]);
+        let k_col = (c.bulk_penalty * h_col + c.volume_damping * z_col) / v0;
+        let d_col = c.volume_damping * h_col / v0;
+        for row in 0..N {
+            let h_row = s.mean_h[(row, 0)];
+            s.stiffness[(row, col)] += h_row * k_col;
+            s.damping[(row, col)] += h_row * d_col;
+        }
+    }
+}
+
+/// Column p of U and W, and columns 3p..3p+3 of H and γH; with the element's mean
+/// penalty stress `mean`, its geometric part here and H, Z accumulated.
 #[inline]
 fn fill_point(
     s: &mut TangentScratch,
@@ -117,16 +150,22 @@ fn fill_point(
     k: &PointKinematics,
     h: &SMatrix<f64, SHAPE_COUNT, 3>,
     w: f64,
+    mean: Option<f64>,
 ) {
-    let (j, pi) = (k.det, k.penalty_stress(c));
+    let j = k.det;
     let l = &k.velocity_gradient;
     // z = ∂J̇/∂e as a 3×32 matrix: J (tr L I − Lᵀ) Hᵀ.
     let m = (Matrix3::identity() * l.trace() - l.transpose()) * j;
-    let coef_u = w * j * (c.bulk_penalty * j + pi);
-    let coef_z = c.volume_damping * w * j;
-    let beta = -pi * w * j;
     let gamma = c.viscosity * j * w;
-    let delta = c.volume_damping * w * j * j - 2.0 / 3.0 * gamma;
+    let (pi, coef_u, coef_z, delta) = match mean {
+        Some(pi) => (pi, w * j * pi, 0.0, -2.0 / 3.0 * gamma),
+        None => {
+            let pi = k.penalty_stress(c);
+            let coef_u = w * j * (c.bulk_penalty * j + pi);
+            (pi, coef_u, c.volume_damping * w * j, c.volume_damping * w * j * j - 2.0 / 3.0 * gamma)
+        }
+    };
+    let beta = -pi * w * j;
     for i in 0..SHAPE_COUNT {
         let hi = h.fixed_view::<1, 3>(i, 0).transpose();
         let zi = m * hi;
@@ -140,6 +179,10 @@ fn fill_point(
             s.w[(3 * N + row, p)] = gamma * ui;
             s.h[(i, 3 * p + a)] = ui;
             s.hg[(i, 3 * p + a)] = gamma * ui;
+            if mean.is_some() {
+                s.mean_h[(row, 0)] += w * j * ui;
+                s.mean_z[(row, 0)] += w * zi[a];
+            }
         }
     }
 }

@@ -8,6 +8,8 @@
 //!   [`internal_tangent`] their analytic tangent.
 //! - [`TankMotion`]: the tank's motion and the exact inertial loads it causes.
 //! - [`Dofs`], [`Wall`]: frictionless flat walls as fixed coordinates.
+//! - [`FfrBasis`]: the ANCF/FFR coordinates (fidelity "ancf-ffr": nodal displacements
+//!   and infinitesimal rotations, thesis Ch. 4), a constant map into the ANCF ones.
 //! - [`contact`]: fluid–tank penalty contact with friction at boundary-face points
 //!   (cylinder, ellipsoidal ends, box), with its exact tangent ([`Contact`]).
 //! - [`LiquidBody`]: all of it as a [`dynamics::System`] over the free coordinates,
@@ -24,6 +26,7 @@ mod assembly;
 mod body;
 pub mod contact;
 mod error;
+pub mod ffr;
 pub mod internal;
 pub mod internal_tangent;
 mod mass;
@@ -41,6 +44,7 @@ pub use assembly::{BlockSink, Triplets};
 pub use body::LiquidBody;
 pub use contact::{Contact, ContactLaw, ContactParams, ContactSummary};
 pub use error::LiquidError;
+pub use ffr::{FfrBasis, WallConditions};
 pub use mass::{GlobalMass, ScalarSparse};
 pub use mesh::{BoxMesh, Mesh, NODE_DOFS};
 pub use motion::{FrameLoads, TankMotion, STANDARD_GRAVITY};

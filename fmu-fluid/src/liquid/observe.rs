@@ -27,7 +27,7 @@ pub struct Observation {
 impl LiquidBody {
     /// The observables at free coordinates `q` and velocities `v`.
     pub fn observe(&self, q: &[f64], v: &[f64]) -> Result<Observation, LiquidError> {
-        let n = self.dofs().free_count();
+        let n = self.free_count();
         if q.len() != n || v.len() != n {
             return Err(LiquidError::Length {
                 what: "q or v",
@@ -36,8 +36,7 @@ impl LiquidBody {
             });
         }
         let e = self.global_coordinates(q);
-        let mut e_dot = vec![0.0; e.len()];
-        self.dofs().expand(v, &mut e_dot);
+        let e_dot = self.global_velocities(v);
         let (volume, reference_volume, min_det) = self.volume_and_min_det(&e);
         Ok(Observation {
             volume,

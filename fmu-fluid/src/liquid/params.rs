@@ -43,6 +43,12 @@ pub struct LiquidParams {
     /// points, so both come out of one pass over the points; a lower order (the thesis
     /// reduced it) would leave more of the isochoric spurious modes undamped.
     pub viscous_order: usize,
+    /// The penalty on each element's mean dilatation J̄ = v/V0 (one pressure an
+    /// element, its points integrating v exactly) instead of on J at every point
+    /// ([`super::internal`]). The ANCF/FFR element needs it: its nodal gradients only
+    /// rotate, and the pointwise constraint locks it (the box's first sloshing mode at
+    /// 30–80 × its frequency, `liquid_sloshing_frequency`). Default false.
+    pub mean_dilatation: bool,
 }
 
 impl Default for LiquidParams {
@@ -55,6 +61,7 @@ impl Default for LiquidParams {
             mass_order: 4,
             penalty_order: 4,
             viscous_order: 4,
+            mean_dilatation: false,
         }
     }
 }

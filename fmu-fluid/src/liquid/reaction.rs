@@ -49,6 +49,7 @@ impl LiquidBody {
     /// The wrench on the tank from the momentum balance at `x` (module doc), at the
     /// body's tank motion.
     pub fn inertial_wrench(&mut self, x: &Point) -> Result<LiquidWrench, LiquidError> {
+        self.require_ancf("the momentum-balance wrench")?;
         self.load(x)?;
         self.inertial_residual();
         let (e, r) = self.last_evaluation();
@@ -89,8 +90,21 @@ impl LiquidBody {
         Ok(m)
     }
 
+    /// The momentum form equals the contact form only when every internal force is
+    /// objective; the ANCF/FFR restriction's internal reaction is not (its B holds the
+    /// reference gradients), so these are for ANCF coordinates alone.
+    fn require_ancf(&self, what: &str) -> Result<(), LiquidError> {
+        match self.ffr_basis() {
+            Some(_) => Err(LiquidError::Unsupported(format!(
+                "{what} is built for ANCF coordinates, not ANCF/FFR ones"
+            ))),
+            None => Ok(()),
+        }
+    }
+
     /// The coupling of every global coordinate (`free` unset) at free coordinates `q`.
     fn coupling_rows(&self, q: &[f64]) -> Result<Vec<RigidCoupling>, LiquidError> {
+        self.require_ancf("the rigid coupling")?;
         let n = self.dofs().free_count();
         if q.len() != n {
             return Err(LiquidError::Length { what: "q", got: q.len(), expected: n });

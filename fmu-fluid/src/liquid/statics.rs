@@ -83,7 +83,7 @@ pub fn settle(
     q: &mut [f64],
     p: &SettleParams,
 ) -> Result<SettleReport, LiquidError> {
-    let n = body.dofs().free_count();
+    let n = body.free_count();
     if q.len() != n {
         return Err(LiquidError::Length { what: "q", got: q.len(), expected: n });
     }

@@ -2,7 +2,9 @@
 #![allow(dead_code)]
 
 use dynamics::{Point, System};
-use fluid::liquid::{settle, BoxMesh, LiquidBody, LiquidParams, SettleParams, SettleReport};
+use fluid::liquid::{
+    settle, BoxMesh, LiquidBody, LiquidParams, SettleParams, SettleReport, WallConditions,
+};
 use nalgebra::DMatrix;
 
 /// Box tank length and width \[m\] (the sloshing box of DESIGN.md: L = 1 m).
@@ -17,6 +19,16 @@ pub fn box_block(depth: f64, counts: [usize; 3]) -> BoxMesh {
 
 pub fn box_body(depth: f64, counts: [usize; 3], params: LiquidParams) -> LiquidBody {
     LiquidBody::box_tank(&box_block(depth, counts), params).expect("valid box mesh")
+}
+
+/// The same block in ANCF/FFR coordinates, the walls as reference conditions.
+pub fn box_body_ffr(
+    depth: f64,
+    counts: [usize; 3],
+    params: LiquidParams,
+    conditions: WallConditions,
+) -> LiquidBody {
+    LiquidBody::box_tank_ffr(&box_block(depth, counts), params, conditions).expect("valid box")
 }
 
 /// The hydrostatic state from the stress-free block.
