@@ -230,21 +230,25 @@ fn ffr_exact_walls_bound_the_ancf_mode_from_above_and_lock() {
     }
 }
 
-/// The ANCF/FFR study behind docs/validation.md: both wall conditions, the pointwise
-/// and the mean-dilatation penalty, under refinement. `cargo test --release -p
-/// fmu-fluid --test liquid_sloshing_frequency ffr_refinement_table -- --ignored
-/// --nocapture`.
+/// The ANCF/FFR study behind docs/validation.md: the wall conditions and the pointwise
+/// or mean-dilatation penalty, under refinement. Table 4.2's conditions with the mean
+/// dilatation do not even settle (2.9e3 N left after 200 iterations on 2×1×1), so
+/// that pair is left out. `cargo test --release -p fmu-fluid --test
+/// liquid_sloshing_frequency ffr_refinement_table -- --ignored --nocapture`.
 #[test]
-#[ignore = "a minute in release: dense eigen-solves of up to 1,800 coordinates"]
+#[ignore = "two minutes in release: dense eigen-solves of up to 1,800 coordinates"]
 fn ffr_refinement_table() {
     let meshes = [[2, 1, 1], [4, 1, 2], [8, 1, 4], [12, 1, 6], [16, 1, 8], [24, 1, 8]];
     let loose = [f64::INFINITY; 6];
-    for walls in [WallConditions::Exact, WallConditions::Translations] {
-        for mean_dilatation in [false, true] {
-            let p = LiquidParams { mean_dilatation, ..LiquidParams::default() };
-            for depth in [0.5, 0.2] {
-                study_with(depth, &meshes, &loose, Coordinates::Ffr(walls), p);
-            }
+    let variants = [
+        (WallConditions::Exact, false),
+        (WallConditions::Exact, true),
+        (WallConditions::Translations, false),
+    ];
+    for (walls, mean_dilatation) in variants {
+        let p = LiquidParams { mean_dilatation, ..LiquidParams::default() };
+        for depth in [0.5, 0.2] {
+            study_with(depth, &meshes, &loose, Coordinates::Ffr(walls), p);
         }
     }
 }
