@@ -10,25 +10,14 @@ use fluid::liquid::{
     TankMesh, TankMotion, WallConditions, STANDARD_GRAVITY,
 };
 use liquid_common::{
-    at_rest, box_body, box_body_ffr, fd_jacobian, hydrostatic, relative_error, Lcg, Wrt,
+    at_rest, box_body, box_body_ffr, fd_jacobian, hydrostatic, relative_error, tumbling, Lcg, Wrt,
 };
-use nalgebra::{UnitQuaternion, Vector3};
+use nalgebra::Vector3;
 
 /// The differences' step and the blocks' tolerance of `liquid_tangents` (measured there
 /// ≈ 1e-9..1e-8; a wrong term is O(1e-2..1)).
 const FD_STEP: f64 = 1e-6;
 const TOL: f64 = 1e-6;
-
-/// A spinning, tumbling tank: every inertial term nonzero.
-fn tumbling() -> TankMotion {
-    TankMotion {
-        orientation: UnitQuaternion::from_euler_angles(0.2, -0.1, 0.7),
-        acceleration: Vector3::new(1.0, -2.0, 0.5),
-        angular_velocity: Vector3::new(0.3, -0.5, 0.8),
-        angular_acceleration: Vector3::new(-1.0, 0.4, 0.6),
-        ..TankMotion::default()
-    }
-}
 
 /// Max relative error of M, D, K of `body` at a perturbed moving state.
 fn tangent_errors(body: &mut LiquidBody, scale: f64) -> [f64; 3] {
@@ -158,51 +147,46 @@ fn ffr_basis_holds_the_rigid_motions() {
     assert!((big / small - 4.0).abs() < 1e-3, "ratio {}", big / small);
 }
 
+/// Checks the settled `body` at `q`: the wrench is the weight (to 1e-9), its torque
+/// that of the weight at the centre of mass (relative to W `lever`), and the volume
+/// error within `volume_bound`.
+fn assert_carries_the_weight(body: &mut LiquidBody, q: &[f64], lever: f64, volume_bound: f64) {
+    let zero = vec![0.0; q.len()];
+    let w = body.wrench(&at_rest(q, &zero)).unwrap().world;
+    let obs = body.observe(q, &zero).unwrap();
+    let weight = body.mass().total() * STANDARD_GRAVITY;
+    let force_err = (w.force - Vector3::new(0.0, 0.0, -weight)).norm() / weight;
+    let torque_err = (w.torque - obs.centre_of_mass.cross(&w.force)).norm() / (weight * lever);
+    eprintln!(
+        "{} coordinates: force {force_err:.1e}, torque {torque_err:.1e}, volume {:.2e}, min det \
+         J {:.5}",
+        q.len(),
+        obs.volume_error,
+        obs.min_det
+    );
+    assert!(force_err < 1e-9 && torque_err < 1e-9, "{force_err:e} {torque_err:e}");
+    assert!(obs.volume_error.abs() < volume_bound, "{}", obs.volume_error);
+}
+
 /// Hydrostatics of the box with exact walls: the wall reactions of the held ANCF/FFR
 /// coordinates add up to the weight through the centre of mass, and the volume keeps
-/// to the penalty's −p̄/k.
+/// to the penalty's −p̄/k (reached: 2.2e-12, 9.0e-13, −2.0e-5).
 #[test]
 fn ffr_box_at_rest_carries_the_weight() {
     let mut body = box_body_ffr(0.5, [4, 1, 2], LiquidParams::default(), WallConditions::Exact);
-    let (q, report) = hydrostatic(&mut body);
-    let zero = vec![0.0; q.len()];
-    let w = body.wrench(&at_rest(&q, &zero)).unwrap().world;
-    let obs = body.observe(&q, &zero).unwrap();
-    let weight = body.mass().total() * STANDARD_GRAVITY;
-    let force_err = (w.force - Vector3::new(0.0, 0.0, -weight)).norm() / weight;
-    let torque_err = (w.torque - obs.centre_of_mass.cross(&w.force)).norm() / (weight * 0.5);
-    eprintln!(
-        "ANCF/FFR box 4×1×2: {} iterations, force {force_err:.1e}, torque {torque_err:.1e}, \
-         volume {:.2e}, min det J {:.5}",
-        report.iterations, obs.volume_error, obs.min_det
-    );
-    assert!(force_err < 1e-9 && torque_err < 1e-9, "{force_err:e} {torque_err:e}");
-    assert!(obs.volume_error.abs() < 3e-5, "{}", obs.volume_error);
+    let (q, _) = hydrostatic(&mut body);
+    assert_carries_the_weight(&mut body, &q, 0.5, 3e-5);
 }
 
-/// The truck tank (thesis mesh counts 6 × 4 × 2) held by contact alone.
+/// The truck tank (thesis mesh counts 6 × 4 × 2) held by contact alone (reached:
+/// 7.4e-14, 1.3e-13, −3.1e-5).
 #[test]
 fn ffr_truck_tank_at_rest_carries_the_weight() {
     let mut body = truck_ffr([6, 4, 2]);
     let mut q = body.reference_coordinates();
     let p = SettleParams { initial_shift: 1e4, ..SettleParams::default() };
-    let report = settle(&mut body, &mut q, &p).expect("settles");
-    let zero = vec![0.0; q.len()];
-    let w = body.wrench(&at_rest(&q, &zero)).unwrap().world;
-    let obs = body.observe(&q, &zero).unwrap();
-    let weight = body.mass().total() * STANDARD_GRAVITY;
-    let force_err = (w.force - Vector3::new(0.0, 0.0, -weight)).norm() / weight;
-    let torque_err = (w.torque - obs.centre_of_mass.cross(&w.force)).norm() / (weight * 0.83);
-    eprintln!(
-        "ANCF/FFR truck tank: {} coordinates, {} iterations, force {force_err:.1e}, torque \
-         {torque_err:.1e}, volume {:.2e}, min det J {:.5}",
-        q.len(),
-        report.iterations,
-        obs.volume_error,
-        obs.min_det
-    );
-    assert!(force_err < 1e-9 && torque_err < 1e-9, "{force_err:e} {torque_err:e}");
-    assert!(obs.volume_error.abs() < 4e-5, "{}", obs.volume_error);
+    settle(&mut body, &mut q, &p).expect("settles");
+    assert_carries_the_weight(&mut body, &q, 0.83, 4e-5);
 }
 
 /// The ANCF and ANCF/FFR bodies of one mesh share M_s: a unit translation carries the

@@ -9,8 +9,8 @@ mod liquid_common;
 
 use dynamics::{check_tangent, Block, State};
 use fluid::liquid::{LiquidBody, LiquidParams, TankMotion};
-use liquid_common::{box_body, fd_jacobian, relative_error, Lcg, Wrt};
-use nalgebra::{UnitQuaternion, Vector3};
+use liquid_common::{box_body, fd_jacobian, relative_error, tumbling, Lcg, Wrt};
+use nalgebra::Vector3;
 
 /// Relative step of the differences: the residual is smooth (polynomial in e, ė over
 /// det J), so truncation error ~h² and rounding ~ε/h balance near 1e-6 m.
@@ -21,17 +21,6 @@ const TOL: f64 = 1e-6;
 
 fn only(bulk_penalty: f64, volume_damping: f64, viscosity: f64) -> LiquidParams {
     LiquidParams { bulk_penalty, volume_damping, viscosity, ..LiquidParams::default() }
-}
-
-/// A spinning, tumbling tank: every inertial term nonzero.
-fn tumbling() -> TankMotion {
-    TankMotion {
-        orientation: UnitQuaternion::from_euler_angles(0.2, -0.1, 0.7),
-        acceleration: Vector3::new(1.0, -2.0, 0.5),
-        angular_velocity: Vector3::new(0.3, -0.5, 0.8),
-        angular_acceleration: Vector3::new(-1.0, 0.4, 0.6),
-        ..TankMotion::default()
-    }
 }
 
 struct Perturbed {

@@ -96,13 +96,6 @@ impl LiquidBody {
         params: LiquidParams,
         contact: Contact,
     ) -> Result<LiquidBody, LiquidError> {
-        if contact.element_count() != mesh.element_count() {
-            return Err(LiquidError::Length {
-                what: "contact elements",
-                got: contact.element_count(),
-                expected: mesh.element_count(),
-            });
-        }
         Self::build(mesh, dofs, params, Some(contact), None)
     }
 
@@ -121,15 +114,6 @@ impl LiquidBody {
                 expected: mesh.coordinate_count(),
             });
         }
-        if let Some(c) = &contact {
-            if c.element_count() != mesh.element_count() {
-                return Err(LiquidError::Length {
-                    what: "contact elements",
-                    got: c.element_count(),
-                    expected: mesh.element_count(),
-                });
-            }
-        }
         let dofs = Dofs::from_mask(&vec![false; mesh.coordinate_count()]);
         Self::build(mesh, dofs, params, contact, Some(basis))
     }
@@ -142,6 +126,15 @@ impl LiquidBody {
         mut ffr: Option<FfrBasis>,
     ) -> Result<LiquidBody, LiquidError> {
         params.validate()?;
+        if let Some(c) = &contact {
+            if c.element_count() != mesh.element_count() {
+                return Err(LiquidError::Length {
+                    what: "contact elements",
+                    got: c.element_count(),
+                    expected: mesh.element_count(),
+                });
+            }
+        }
         if dofs.global_count() != mesh.coordinate_count() {
             return Err(LiquidError::Length {
                 what: "dofs",

@@ -2,10 +2,11 @@
 #![allow(dead_code)]
 
 use dynamics::{Point, System};
+use fluid::liquid::TankMotion;
 use fluid::liquid::{
     settle, BoxMesh, LiquidBody, LiquidParams, SettleParams, SettleReport, WallConditions,
 };
-use nalgebra::DMatrix;
+use nalgebra::{DMatrix, UnitQuaternion, Vector3};
 
 /// Box tank length and width \[m\] (the sloshing box of DESIGN.md: L = 1 m).
 pub const LENGTH: f64 = 1.0;
@@ -41,6 +42,17 @@ pub fn hydrostatic(body: &mut LiquidBody) -> (Vec<f64>, SettleReport) {
 /// A point at rest.
 pub fn at_rest<'a>(q: &'a [f64], zero: &'a [f64]) -> Point<'a> {
     Point { q, v: zero, vdot: zero, lambda: &[] }
+}
+
+/// A spinning, tumbling tank: every inertial term nonzero.
+pub fn tumbling() -> TankMotion {
+    TankMotion {
+        orientation: UnitQuaternion::from_euler_angles(0.2, -0.1, 0.7),
+        acceleration: Vector3::new(1.0, -2.0, 0.5),
+        angular_velocity: Vector3::new(0.3, -0.5, 0.8),
+        angular_acceleration: Vector3::new(-1.0, 0.4, 0.6),
+        ..TankMotion::default()
+    }
 }
 
 /// Deterministic pseudo-random numbers in [-1, 1).
