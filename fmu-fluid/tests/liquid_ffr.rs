@@ -6,8 +6,8 @@ mod liquid_common;
 
 use dynamics::{Block, Point};
 use fluid::liquid::{
-    settle, Contact, ContactParams, Dofs, FfrBasis, LiquidBody, LiquidParams, SettleParams,
-    TankMesh, TankMotion, WallConditions, STANDARD_GRAVITY,
+    settle, Contact, ContactParams, Dofs, FfrBasis, LiquidBody, LiquidParams, PressureSpace,
+    SettleParams, TankMesh, TankMotion, WallConditions, STANDARD_GRAVITY,
 };
 use liquid_common::{
     at_rest, box_body, box_body_ffr, fd_jacobian, hydrostatic, relative_error, tumbling, Lcg, Wrt,
@@ -37,32 +37,34 @@ fn tangent_errors(body: &mut LiquidBody, scale: f64) -> [f64; 3] {
 }
 
 /// Viscosity off: its stiffness is the one block the analytic tangent neglects.
-fn inviscid(mean_dilatation: bool) -> LiquidParams {
-    LiquidParams { viscosity: 0.0, mean_dilatation, ..LiquidParams::default() }
+fn inviscid(pressure: PressureSpace) -> LiquidParams {
+    LiquidParams { viscosity: 0.0, pressure, ..LiquidParams::default() }
 }
 
 /// Bᵀ M B, Bᵀ D B, Bᵀ K B of the box with exact walls, in a tumbling tank, at a
 /// perturbed state (2 mm in u, 2 mrad in θ).
 #[test]
 fn ffr_box_tangent_matches_differences() {
-    for mean in [false, true] {
-        let mut body = box_body_ffr(0.5, [2, 2, 1], inviscid(mean), WallConditions::Exact);
+    for pressure in [PressureSpace::Pointwise, PressureSpace::Constant, PressureSpace::Linear] {
+        let mut body = box_body_ffr(0.5, [2, 2, 1], inviscid(pressure), WallConditions::Exact);
         body.set_motion(tumbling());
         let errors = tangent_errors(&mut body, 2e-3);
-        eprintln!("ANCF/FFR box, mean dilatation {mean}: M, D, K errors {errors:?}");
+        eprintln!("ANCF/FFR box, pressure {pressure:?}: M, D, K errors {errors:?}");
         assert!(errors.iter().all(|e| *e < TOL), "{errors:?}");
     }
 }
 
-/// The mean-dilatation penalty's tangent in ANCF coordinates (its H (kH + cZ)ᵀ / V0
-/// and c H Hᵀ / V0 terms and the one-pressure prestress).
+/// The projected penalties' tangents in ANCF coordinates (the Σ H_m (kH_m + cZ_m)ᵀ
+/// and c Σ H_m H_mᵀ terms and the projected prestress), on a curved element too.
 #[test]
-fn mean_dilatation_tangent_matches_differences() {
-    let mut body = box_body(0.5, [2, 2, 1], inviscid(true));
-    body.set_motion(tumbling());
-    let errors = tangent_errors(&mut body, 2e-3);
-    eprintln!("ANCF box, mean dilatation: M, D, K errors {errors:?}");
-    assert!(errors.iter().all(|e| *e < TOL), "{errors:?}");
+fn projected_penalty_tangent_matches_differences() {
+    for pressure in [PressureSpace::Constant, PressureSpace::Linear] {
+        let mut body = box_body(0.5, [2, 2, 1], inviscid(pressure));
+        body.set_motion(tumbling());
+        let errors = tangent_errors(&mut body, 2e-3);
+        eprintln!("ANCF box, pressure {pressure:?}: M, D, K errors {errors:?}");
+        assert!(errors.iter().all(|e| *e < TOL), "{errors:?}");
+    }
 }
 
 /// The truck tank held by contact in ANCF/FFR coordinates (the curved reference
@@ -196,10 +198,14 @@ fn ffr_mass_sees_the_whole_liquid_in_a_translation() {
     let mesh = TankMesh::new(fluid::tank::TankShape::truck(), 0.5, [2, 2, 1]).unwrap();
     let built = mesh.build().unwrap();
     let n_e = built.coordinate_count();
-    let ancf = LiquidBody::new(built.clone(), Dofs::from_mask(&vec![false; n_e]), inviscid(false))
-        .unwrap();
+    let ancf = LiquidBody::new(
+        built.clone(),
+        Dofs::from_mask(&vec![false; n_e]),
+        inviscid(PressureSpace::Pointwise),
+    )
+    .unwrap();
     let basis = FfrBasis::new(&built, &[], WallConditions::Exact, 0.0).unwrap();
-    let mut body = LiquidBody::ffr(built, basis, inviscid(false), None).unwrap();
+    let mut body = LiquidBody::ffr(built, basis, inviscid(PressureSpace::Pointwise), None).unwrap();
     let q = body.reference_coordinates();
     let zero = vec![0.0; q.len()];
     let m = body.matrices(&at_rest(&q, &zero)).unwrap().dense(Block::Mass);

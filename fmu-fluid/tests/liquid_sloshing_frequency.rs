@@ -21,7 +21,7 @@
 mod liquid_common;
 
 use dynamics::Block;
-use fluid::liquid::{LiquidBody, LiquidParams, WallConditions, STANDARD_GRAVITY};
+use fluid::liquid::{LiquidBody, LiquidParams, PressureSpace, WallConditions, STANDARD_GRAVITY};
 use liquid_common::{at_rest, box_body, box_body_ffr, hydrostatic, LENGTH};
 use nalgebra::{DMatrix, DVector};
 
@@ -144,11 +144,11 @@ fn study_with(
         let s = spectrum_of(depth, *counts, p, coordinates);
         let error = s.omega / omega_th - 1.0;
         eprintln!(
-            "{coordinates:?}, penalty order {} mean {}, depth {depth} m, mesh {counts:?}: ω = {:.5} rad/s vs theory \
+            "{coordinates:?}, pressure {:?} (+ {:.0e} Pa pointwise), depth {depth} m, mesh {counts:?}: ω = {:.5} rad/s vs theory \
              {omega_th:.5} (error {:+.3} %), effective mass {:.3} m (theory {:.3}); {} \
              near-zero modes ({} with ω² < 0), {} modes between, lowest ω²/ω_th² {:.2e}",
-            p.penalty_order,
-            p.mean_dilatation,
+            p.pressure,
+            p.stabilization_penalty,
             s.omega,
             100.0 * error,
             s.mass_fraction,
@@ -230,8 +230,8 @@ fn ffr_exact_walls_bound_the_ancf_mode_from_above_and_lock() {
     }
 }
 
-/// The ANCF/FFR study behind docs/validation.md: the wall conditions and the pointwise
-/// or mean-dilatation penalty, under refinement. Table 4.2's conditions with the mean
+/// The ANCF/FFR study behind docs/validation.md: the wall conditions and the pressure
+/// spaces of the penalty, under refinement. Table 4.2's conditions with the mean
 /// dilatation do not even settle (2.9e3 N left after 200 iterations on 2×1×1), so
 /// that pair is left out. `cargo test --release -p fmu-fluid --test
 /// liquid_sloshing_frequency ffr_refinement_table -- --ignored --nocapture`.
@@ -241,12 +241,14 @@ fn ffr_refinement_table() {
     let meshes = [[2, 1, 1], [4, 1, 2], [8, 1, 4], [12, 1, 6], [16, 1, 8], [24, 1, 8]];
     let loose = [f64::INFINITY; 6];
     let variants = [
-        (WallConditions::Exact, false),
-        (WallConditions::Exact, true),
-        (WallConditions::Translations, false),
+        (WallConditions::Exact, PressureSpace::Pointwise, 0.0),
+        (WallConditions::Exact, PressureSpace::Constant, 0.0),
+        (WallConditions::Exact, PressureSpace::Linear, 0.0),
+        (WallConditions::Exact, PressureSpace::Linear, 1e5),
+        (WallConditions::Translations, PressureSpace::Pointwise, 0.0),
     ];
-    for (walls, mean_dilatation) in variants {
-        let p = LiquidParams { mean_dilatation, ..LiquidParams::default() };
+    for (walls, pressure, stabilization_penalty) in variants {
+        let p = LiquidParams { pressure, stabilization_penalty, ..LiquidParams::default() };
         for depth in [0.5, 0.2] {
             study_with(depth, &meshes, &loose, Coordinates::Ffr(walls), p);
         }

@@ -31,6 +31,7 @@ use super::mass::GlobalMass;
 use super::mesh::{BoxMesh, Mesh, NODE_DOFS};
 use super::motion::TankMotion;
 use super::params::LiquidParams;
+use super::pressure::PressureSpace;
 use super::walls::{Dofs, FIXED};
 use super::wrench::{generalized_wrench, LiquidWrench, Wrench};
 use crate::ancf::{ElementCoordinates, ElementQuadrature, COORDINATE_COUNT};
@@ -213,13 +214,28 @@ impl LiquidBody {
         }
     }
 
-    /// The penalty pass and, if its order differs, a separate viscous pass.
+    /// The penalty pass and, if its order differs, a separate viscous pass; with a
+    /// projected pressure and a stabilization, a pointwise penalty pass of that bulk
+    /// modulus on the penalty's points.
     fn passes(mesh: &Mesh, p: &LiquidParams) -> Result<Vec<Pass>, LiquidError> {
+        let mut passes = Self::main_passes(mesh, p)?;
+        if p.pressure != PressureSpace::Pointwise && p.stabilization_penalty > 0.0 {
+            let coefficients = InternalCoefficients {
+                bulk_penalty: p.stabilization_penalty,
+                ..InternalCoefficients::default()
+            };
+            let quadratures = passes[0].quadratures.clone();
+            passes.push(Pass { coefficients, quadratures });
+        }
+        Ok(passes)
+    }
+
+    fn main_passes(mesh: &Mesh, p: &LiquidParams) -> Result<Vec<Pass>, LiquidError> {
         let penalty = InternalCoefficients {
             bulk_penalty: p.bulk_penalty,
             volume_damping: p.volume_damping,
             viscosity: 0.0,
-            mean_dilatation: p.mean_dilatation,
+            pressure: p.pressure,
         };
         let mut first =
             Pass { coefficients: penalty, quadratures: quadratures(mesh, p.penalty_order)? };

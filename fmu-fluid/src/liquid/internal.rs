@@ -10,13 +10,14 @@
 //!   δW = −∫ P : δF dV0 gives Q_v = −Σ_q P Gᵀ dV0.
 //!
 //! Together Q = −Σ_q dV0 (π I + σ) cof F Gᵀ with π = k(J−1) + cJ̇ (minus the penalty
-//! pressure). With `mean_dilatation` the penalty acts on the element's mean
-//! J̄ = Σ_q J dV0 / V0 instead, U = ½ k V0 (J̄ − 1)² and ½ c V0 J̄̇², so π is the one
-//! value π̄ = k(J̄−1) + cJ̄̇ at every point (the mean-dilatation method of Nagtegaal,
-//! Parks and Rice 1974: one volume constraint an element). Both are objective (they see F only through J and the spatial L), so
+//! pressure). With a projected [`PressureSpace`] the penalty acts on the projection of J
+//! on a few functions an element instead, and π at a point is that of the projection
+//! ([`super::pressure`]). Both are objective (they see F only through J and the spatial L), so
 //! they have no resultant and no moment and do not see the tank's motion.
 
 use nalgebra::{Matrix3, SMatrixViewMut};
+
+use super::pressure::{PressureSpace, ProjectedPenalty};
 
 use crate::ancf::{
     cofactor, coordinate_matrix, ElementCoordinates, ElementQuadrature, ShapeGradients, SHAPE_COUNT,
@@ -31,8 +32,8 @@ pub struct InternalCoefficients {
     pub volume_damping: f64,
     /// μ \[Pa·s\].
     pub viscosity: f64,
-    /// Penalize the element's mean dilatation (module doc), not each point's.
-    pub mean_dilatation: bool,
+    /// Where the penalty pressure lives (module doc).
+    pub pressure: PressureSpace,
 }
 
 impl InternalCoefficients {
@@ -105,36 +106,19 @@ pub fn add_element_force(
     e_dot: &ElementCoordinates,
     out: &mut ElementCoordinates,
 ) -> Result<(), Inverted> {
-    let mean = mean_penalty_stress(c, quadrature, e, e_dot)?;
+    let projected = ProjectedPenalty::new(c, quadrature, e, e_dot)?;
     let mut q = SMatrixViewMut::<f64, 3, SHAPE_COUNT>::from_slice(out.as_mut_slice());
     for (p, point) in quadrature.points().iter().enumerate() {
         let k = PointKinematics::new(e, e_dot, &point.gradients).map_err(|det| (p, det))?;
-        let pi = mean.unwrap_or_else(|| k.penalty_stress(c));
+        let pi = match &projected {
+            Some(pp) => pp.stress(point),
+            None => k.penalty_stress(c),
+        };
         let stress = k.viscous_stress(c.viscosity) + Matrix3::identity() * pi;
         let t = stress * k.cof * (-point.weight);
         q.gemm(1.0, &t, &point.gradients.transpose(), 1.0);
     }
     Ok(())
-}
-
-/// π̄ = k (J̄ − 1) + c J̄̇ of the element with `mean_dilatation`, else None.
-pub(crate) fn mean_penalty_stress(
-    c: &InternalCoefficients,
-    quadrature: &ElementQuadrature,
-    e: &ElementCoordinates,
-    e_dot: &ElementCoordinates,
-) -> Result<Option<f64>, Inverted> {
-    if !c.mean_dilatation {
-        return Ok(None);
-    }
-    let (mut v, mut v_dot) = (0.0, 0.0);
-    for (p, point) in quadrature.points().iter().enumerate() {
-        let k = PointKinematics::new(e, e_dot, &point.gradients).map_err(|det| (p, det))?;
-        v += k.det * point.weight;
-        v_dot += k.det_rate * point.weight;
-    }
-    let v0 = quadrature.reference_volume();
-    Ok(Some(c.bulk_penalty * (v / v0 - 1.0) + c.volume_damping * v_dot / v0))
 }
 
 /// The penalty energy ½ k Σ (J − 1)² dV0 \[J\] of the element (for energy checks).

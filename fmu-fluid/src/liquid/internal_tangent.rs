@@ -14,11 +14,12 @@
 //!   viscous:            D += 2μ J w [ ½ (HHᵀ) ⊗ I3 + ½ Π(uuᵀ) − ⅓ uuᵀ ]
 //! ```
 //!
-//! With `mean_dilatation` (π̄ = k(J̄−1) + cJ̄̇ of the element, see [`super::internal`];
-//! H = Σ w J u = V0 ∂J̄/∂e, Z = Σ w z = V0 ∂J̄̇/∂e) the penalty blocks are instead
+//! With a projected pressure space (π_p = Σ_m φ_m(p) κ_m, see [`super::pressure`];
+//! H_m = Σ w φ_m J u = ∂a_m/∂e, Z_m = Σ w φ_m z = ∂ȧ_m/∂e) the penalty blocks are
+//! instead
 //!
 //! ```text
-//!   K += π̄ Σ w J (uuᵀ − Π uuᵀ) + H (k H + c Z)ᵀ / V0,     D += c H Hᵀ / V0
+//!   K += Σ_p π_p w J (uuᵀ − Π uuᵀ) + Σ_m H_m (k H_m + c Z_m)ᵀ,    D += c Σ_m H_m H_mᵀ
 //! ```
 //!
 //! The viscous stiffness ∂Q_v/∂e is neglected: it is of order μ |L| w |h|², against
@@ -35,7 +36,8 @@ use faer::linalg::matmul::matmul;
 use faer::{Accum, Mat, MatMut, MatRef, Par};
 use nalgebra::{Matrix3, SMatrix};
 
-use super::internal::{mean_penalty_stress, InternalCoefficients, Inverted, PointKinematics};
+use super::internal::{InternalCoefficients, Inverted, PointKinematics};
+use super::pressure::{ProjectedPenalty, MAX_MODES};
 use crate::ancf::{ElementCoordinates, ElementQuadrature, COORDINATE_COUNT, SHAPE_COUNT};
 
 const N: usize = COORDINATE_COUNT;
@@ -53,9 +55,9 @@ pub struct TangentScratch {
     pub stiffness: Mat<f64>,
     /// D = −∂Q/∂ė of the element (96×96).
     pub damping: Mat<f64>,
-    /// H and Z of the mean-dilatation penalty (module doc).
-    mean_h: Mat<f64>,
-    mean_z: Mat<f64>,
+    /// H_m and Z_m of a projected penalty, one column a function (module doc).
+    projected_h: Mat<f64>,
+    projected_z: Mat<f64>,
 }
 
 impl TangentScratch {
@@ -70,8 +72,8 @@ impl TangentScratch {
             hh: Mat::zeros(SHAPE_COUNT, SHAPE_COUNT),
             stiffness: Mat::zeros(N, N),
             damping: Mat::zeros(N, N),
-            mean_h: Mat::zeros(N, 1),
-            mean_z: Mat::zeros(N, 1),
+            projected_h: Mat::zeros(N, MAX_MODES),
+            projected_z: Mat::zeros(N, MAX_MODES),
         }
     }
 
@@ -102,13 +104,14 @@ pub fn element_tangent(
         "tangent scratch sized for {} points, quadrature has {n}",
         s.max_points()
     );
-    let mean = mean_penalty_stress(c, quadrature, e, e_dot)?;
-    s.mean_h.fill(0.0);
-    s.mean_z.fill(0.0);
+    let projected = ProjectedPenalty::new(c, quadrature, e, e_dot)?;
+    s.projected_h.fill(0.0);
+    s.projected_z.fill(0.0);
     for (p, point) in quadrature.points().iter().enumerate() {
         let k = PointKinematics::new(e, e_dot, &point.gradients).map_err(|det| (p, det))?;
         let h = point.gradients * k.inv;
-        fill_point(s, p, c, &k, &h, point.weight, mean);
+        let at = projected.as_ref().map(|pp| (pp.stress(point), pp.functions(point)));
+        fill_point(s, p, c, &k, &h, point.weight, at);
     }
     let (u, w) = (s.u.as_ref().subcols(0, n), s.w.as_ref().subcols(0, n));
     matmul(s.products.as_mut(), Accum::Replace, u, w.transpose(), 1.0, Par::Seq);
@@ -120,28 +123,31 @@ pub fn element_tangent(
         matmul(s.hh.as_mut(), Accum::Replace, h, hg.transpose(), 1.0, Par::Seq);
         add_kron_identity(s.damping.as_mut(), s.hh.as_ref());
     }
-    if mean.is_some() {
-        add_mean_dilatation_rank_one(s, c, quadrature.reference_volume());
+    if let Some(pp) = &projected {
+        add_projected_rank_m(s, c, pp.modes());
     }
     Ok(())
 }
 
-/// K += H (k H + c Z)ᵀ / V0 and D += c H Hᵀ / V0 (module doc).
-fn add_mean_dilatation_rank_one(s: &mut TangentScratch, c: &InternalCoefficients, v0: f64) {
-    for col in 0..N {
-        let (h_col, z_col) = (s.mean_h[(col, 0)], s.mean_z[(col, 0)]);
-        let k_col = (c.bulk_penalty * h_col + c.volume_damping * z_col) / v0;
-        let d_col = c.volume_damping * h_col / v0;
-        for row in 0..N {
-            let h_row = s.mean_h[(row, 0)];
-            s.stiffness[(row, col)] += h_row * k_col;
-            s.damping[(row, col)] += h_row * d_col;
+/// K += Σ_m H_m (k H_m + c Z_m)ᵀ and D += c Σ_m H_m H_mᵀ (module doc).
+fn add_projected_rank_m(s: &mut TangentScratch, c: &InternalCoefficients, modes: usize) {
+    for m in 0..modes {
+        for col in 0..N {
+            let (h_col, z_col) = (s.projected_h[(col, m)], s.projected_z[(col, m)]);
+            let k_col = c.bulk_penalty * h_col + c.volume_damping * z_col;
+            let d_col = c.volume_damping * h_col;
+            for row in 0..N {
+                let h_row = s.projected_h[(row, m)];
+                s.stiffness[(row, col)] += h_row * k_col;
+                s.damping[(row, col)] += h_row * d_col;
+            }
         }
     }
 }
 
-/// Column p of U and W, and columns 3p..3p+3 of H and γH; with the element's mean
-/// penalty stress `mean`, its geometric part here and H, Z accumulated.
+/// Column p of U and W, and columns 3p..3p+3 of H and γH; with a projected penalty
+/// (`projected` = the point's π_p and φ(p)), its geometric part here and H_m, Z_m
+/// accumulated.
 #[inline]
 fn fill_point(
     s: &mut TangentScratch,
@@ -150,15 +156,15 @@ fn fill_point(
     k: &PointKinematics,
     h: &SMatrix<f64, SHAPE_COUNT, 3>,
     w: f64,
-    mean: Option<f64>,
+    projected: Option<(f64, nalgebra::Vector4<f64>)>,
 ) {
     let j = k.det;
     let l = &k.velocity_gradient;
     // z = ∂J̇/∂e as a 3×32 matrix: J (tr L I − Lᵀ) Hᵀ.
     let m = (Matrix3::identity() * l.trace() - l.transpose()) * j;
     let gamma = c.viscosity * j * w;
-    let (pi, coef_u, coef_z, delta) = match mean {
-        Some(pi) => (pi, w * j * pi, 0.0, -2.0 / 3.0 * gamma),
+    let (pi, coef_u, coef_z, delta) = match projected {
+        Some((pi, _)) => (pi, w * j * pi, 0.0, -2.0 / 3.0 * gamma),
         None => {
             let pi = k.penalty_stress(c);
             let coef_u = w * j * (c.bulk_penalty * j + pi);
@@ -179,9 +185,11 @@ fn fill_point(
             s.w[(3 * N + row, p)] = gamma * ui;
             s.h[(i, 3 * p + a)] = ui;
             s.hg[(i, 3 * p + a)] = gamma * ui;
-            if mean.is_some() {
-                s.mean_h[(row, 0)] += w * j * ui;
-                s.mean_z[(row, 0)] += w * zi[a];
+            if let Some((_, phi)) = &projected {
+                for (m, f) in phi.iter().enumerate().filter(|(_, f)| **f != 0.0) {
+                    s.projected_h[(row, m)] += w * f * j * ui;
+                    s.projected_z[(row, m)] += w * f * zi[a];
+                }
             }
         }
     }

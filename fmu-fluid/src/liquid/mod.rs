@@ -34,6 +34,7 @@ mod mesh;
 mod motion;
 pub mod observe;
 mod params;
+pub mod pressure;
 pub mod reaction;
 mod statics;
 mod tank_mesh;
@@ -50,6 +51,7 @@ pub use mesh::{BoxMesh, Mesh, NODE_DOFS};
 pub use motion::{FrameLoads, TankMotion, STANDARD_GRAVITY};
 pub use observe::Observation;
 pub use params::LiquidParams;
+pub use pressure::PressureSpace;
 pub use statics::{settle, settle_ramped, SettleParams, SettleReport};
 pub use tank_mesh::{
     reference_quality, ReferenceQuality, Surface, TankFace, TankMesh, CHECK_ORDER,

@@ -1,6 +1,7 @@
 //! Material and discretization parameters of the ANCF liquid, each default explained.
 
 use super::error::LiquidError;
+use super::pressure::PressureSpace;
 
 /// What the liquid is made of and how its forces are integrated.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -43,12 +44,15 @@ pub struct LiquidParams {
     /// points, so both come out of one pass over the points; a lower order (the thesis
     /// reduced it) would leave more of the isochoric spurious modes undamped.
     pub viscous_order: usize,
-    /// The penalty on each element's mean dilatation J̄ = v/V0 (one pressure an
-    /// element, its points integrating v exactly) instead of on J at every point
-    /// ([`super::internal`]). The ANCF/FFR element needs it: its nodal gradients only
-    /// rotate, and the pointwise constraint locks it (the box's first sloshing mode at
-    /// 30–80 × its frequency, `liquid_sloshing_frequency`). Default false.
-    pub mean_dilatation: bool,
+    /// Where the penalty pressure lives ([`super::pressure`]). Default pointwise, at
+    /// the penalty's points (the thesis's form). The ANCF/FFR element's gradients only
+    /// turn, and the pointwise constraint locks it (the box's first sloshing mode at
+    /// 30–80 × its frequency, `liquid_sloshing_frequency`).
+    pub pressure: PressureSpace,
+    /// With a projected pressure: a pointwise penalty of this bulk modulus \[Pa\] on
+    /// the penalty's points besides (a selective penalty), which stiffens the volume
+    /// changes the projection does not see. Default 0.
+    pub stabilization_penalty: f64,
 }
 
 impl Default for LiquidParams {
@@ -61,7 +65,8 @@ impl Default for LiquidParams {
             mass_order: 4,
             penalty_order: 4,
             viscous_order: 4,
-            mean_dilatation: false,
+            pressure: PressureSpace::Pointwise,
+            stabilization_penalty: 0.0,
         }
     }
 }
@@ -75,6 +80,10 @@ impl LiquidParams {
             (finite_nonneg(self.viscosity), "viscosity must be non-negative"),
             (finite_nonneg(self.bulk_penalty), "bulk_penalty must be non-negative"),
             (finite_nonneg(self.volume_damping), "volume_damping must be non-negative"),
+            (
+                finite_nonneg(self.stabilization_penalty),
+                "stabilization_penalty must be non-negative",
+            ),
             (self.mass_order >= 4, "mass_order below 4 gives a singular mass matrix"),
             (self.penalty_order >= 1, "penalty_order must be at least 1"),
             (self.viscous_order >= 1, "viscous_order must be at least 1"),
