@@ -109,6 +109,34 @@ def test_ancf_truck_tank_carries_its_weight_and_a_lateral_load(fmu_path):
     assert ancf["liquid.min_det_j"].min() > 0.99
 
 
+def test_modal_truck_tank_carries_its_weight_and_a_lateral_load(fmu_path):
+    """The same tank and load with the liquid reduced to its 20 lowest modes
+    (liquid.modes): at rest the wrench is the mesh's weight, and under 0.05 g lateral the
+    mean lateral force over the hold is the rigid liquid's -m a. Measured: weight 6.6e-5
+    (the mesh volume), mean force within 0.056 %. The liquid leans against the
+    acceleration, but by 0.47 cm against the continuum's 1.24 cm: the linearized stick
+    friction at the wall damps the slow lean (docs/validation.md)."""
+    start = {"fidelity": 2, "mesh.n[1]": 6, "mesh.n[2]": 4, "mesh.n[3]": 2, "solver.step": 0.01,
+             "liquid.modes": 20}
+    t = np.array([0.0, 0.2, 1.2, 4.4])
+    a = np.array([0.0, 0.0, 0.05 * G, 0.05 * G])
+    signal = np.array(list(zip(t, a)), dtype=[("time", float), ("tank.a[2]", float)])
+    result = fmpy.simulate_fmu(fmu_path, stop_time=4.4, output_interval=0.02, input=signal,
+                               start_values=start, output=WRENCH + COM + OBSERVABLES)
+    rigid = fmpy.simulate_fmu(fmu_path, stop_time=4.4, output_interval=0.02, input=signal,
+                              output=WRENCH)
+    weight = -rigid["wrench.f[3]"][0]
+    weight_error = result["wrench.f[3]"][0] / -weight - 1
+    hold = result["time"] > 1.2 + 1e-9
+    mean = result["wrench.f[2]"][hold].mean()
+    load = rigid["wrench.f[2]"][-1]
+    print(f"modal truck tank: weight error {weight_error:.1e}; mean lateral force {mean:.1f} N "
+          f"vs -m a = {load:.1f} N; centre of mass y {result['liquid.com[2]'][hold].mean() * 100:.2f} cm")
+    assert abs(weight_error) < 7e-5
+    assert abs(mean / load - 1) < 6e-4
+    assert result["liquid.com[2]"][hold].mean() < -0.004
+
+
 def test_ancf_lane_change_from_a_csv_agrees_with_the_rust_run(fmu_path, tmp_path):
     """The thesis's lane change (3.7 m in 4 s at 55 mph from t = 1 s, scripts/lane_change.py)
     written to a CSV on a 3 ms grid, which is off the 10 ms communication points so that the

@@ -5,7 +5,7 @@
 //!
 //! ```sh
 //! cargo run --release -p fmu-fluid --features export --example prescribed_motion -- \
-//!     MOTION.csv OUT.csv [--start 0] [--stop 1] [--interval 0.01] [--mesh 6,4,2] [--solver-step 0.01]
+//!     MOTION.csv OUT.csv [--start 0] [--stop 1] [--interval 0.01] [--mesh 6,4,2] [--solver-step 0.01] [--modes 0] [--friction 0.5]
 //! ```
 //!
 //! MOTION.csv is a CSV of the FMI cross-check rules (fmpy's `write_csv`): a `time` column
@@ -154,6 +154,8 @@ struct Options {
     interval: f64,
     mesh: [usize; 3],
     solver_step: f64,
+    modes: usize,
+    friction: f64,
 }
 
 fn options() -> Result<Options, Box<dyn Error>> {
@@ -167,6 +169,8 @@ fn options() -> Result<Options, Box<dyn Error>> {
         interval: 0.01,
         mesh: [6, 4, 2],
         solver_step: 0.01,
+        modes: 0,
+        friction: ContactParams::default().friction,
     };
     while let Some(a) = args.next() {
         let mut value = || args.next().ok_or(format!("{a} needs a value"));
@@ -175,6 +179,8 @@ fn options() -> Result<Options, Box<dyn Error>> {
             "--stop" => o.stop = value()?.parse()?,
             "--interval" => o.interval = value()?.parse()?,
             "--solver-step" => o.solver_step = value()?.parse()?,
+            "--modes" => o.modes = value()?.parse()?,
+            "--friction" => o.friction = value()?.parse()?,
             "--mesh" => {
                 let n: Vec<usize> =
                     value()?.split(',').map(str::parse).collect::<Result<_, _>>()?;
@@ -219,8 +225,9 @@ fn main() -> Result<(), Box<dyn Error>> {
         fill: 0.5,
         counts: o.mesh,
         params: LiquidParams::default(),
-        contact: ContactParams::default(),
+        contact: ContactParams { friction: o.friction, ..ContactParams::default() },
         step: o.solver_step,
+        modes: o.modes,
     };
     let clock = Instant::now();
     // fmi2ExitInitializationMode with the inputs at the start time.

@@ -14,11 +14,12 @@
 
 use std::sync::{Arc, Mutex};
 
-use dynamics::{Error, GeneralizedAlpha, NewtonParams, Params, State, StepMatrix};
+use dynamics::{Error, GeneralizedAlpha, NewtonParams, Params, State, StepMatrix, System};
+use nalgebra::DMatrix;
 
 use crate::liquid::{
     settle, settle_ramped, BoxMesh, Contact, ContactParams, Dofs, LiquidBody, LiquidParams,
-    Observation, SettleParams, TankMesh, TankMotion, Wrench,
+    LiquidSystem, ModalBasis, Observation, SettleParams, TankMesh, TankMotion, Wrench,
 };
 use crate::tank::TankShape;
 
@@ -53,6 +54,8 @@ pub struct AncfSetup {
     pub contact: ContactParams,
     /// Nominal internal step \[s\].
     pub step: f64,
+    /// Modes of the modal reduction ([`ModalLiquid`]); 0: the full liquid.
+    pub modes: usize,
 }
 
 impl AncfSetup {
@@ -103,7 +106,7 @@ impl AncfSetup {
 pub struct AncfLiquid {
     setup: AncfSetup,
     params: Params,
-    body: LiquidBody,
+    body: LiquidSystem,
     state: State,
     integrator: Option<GeneralizedAlpha>,
     /// The first sub-step's Newton matrix of the last window, and what it is a
@@ -175,7 +178,7 @@ impl AncfLiquid {
     /// to `motion` if it is not at rest. Time starts at `t0`.
     pub fn settled(setup: AncfSetup, motion: TankMotion, t0: f64) -> Result<AncfLiquid, String> {
         let params = setup.integrator_params()?;
-        let mut body = setup.body()?;
+        let mut full = setup.body()?;
         // At rest in the tank's own orientation: the liquid settles under gravity as the
         // tank frame sees it (a tank placed tilted in the world settles tilted).
         let rest = TankMotion {
@@ -183,10 +186,10 @@ impl AncfLiquid {
             orientation: motion.orientation,
             ..TankMotion::default()
         };
-        body.set_motion(rest);
-        let mut q = body.reference_coordinates();
+        full.set_motion(rest);
+        let mut q = full.reference_coordinates();
         let settle_params = setup.settle_params();
-        settle(&mut body, &mut q, &settle_params)
+        settle(&mut full, &mut q, &settle_params)
             .map_err(|e| format!("ancf: hydrostatic settle failed: {e}"))?;
         if !at_rest(&motion, &rest) {
             // The tolerance of the steady-acceleration test (1e-7 of the load): the
@@ -196,10 +199,21 @@ impl AncfLiquid {
             // accelerations consistent with the small residual left.
             let ramp_params =
                 SettleParams { tolerance: 1e-7, max_iterations: 40, ..SettleParams::default() };
-            settle_ramped(&mut body, &mut q, &motion, RAMP_INCREMENTS, &ramp_params)
+            settle_ramped(&mut full, &mut q, &motion, RAMP_INCREMENTS, &ramp_params)
                 .map_err(|e| format!("ancf: settle under the initial tank motion failed: {e}"))?;
         }
-        body.set_motion(motion);
+        full.set_motion(motion);
+        // The modes are those about the settled state, which is then η = 0.
+        let basis = match setup.modes {
+            0 => None,
+            m => Some(Arc::new(
+                ModalBasis::new(&mut full, &q, m).map_err(|e| format!("ancf modes: {e}"))?,
+            )),
+        };
+        if basis.is_some() {
+            q = vec![0.0; setup.modes];
+        }
+        let mut body = LiquidSystem::new(full, basis).map_err(|e| format!("ancf modes: {e}"))?;
         let v = vec![0.0; q.len()];
         let mut state = State::for_system(&body, t0, &q, &v).map_err(|e| e.to_string())?;
         // Consistent accelerations (zero at an equilibrium, to the settle tolerance).
@@ -217,23 +231,41 @@ impl AncfLiquid {
     /// [`AncfLiquid::saved_state`] wrote), the integrator rebuilt on first use.
     pub fn restored(setup: AncfSetup, saved: &[f64]) -> Result<AncfLiquid, String> {
         let params = setup.integrator_params()?;
-        let body = setup.body()?;
-        let n = dynamics::System::n_q(&body);
-        let mut state = State::new(0.0, &vec![0.0; n], &vec![0.0; n], 0);
-        state.read_from(saved).map_err(|e| format!("ancf state: {e}"))?;
+        let full = setup.body()?;
+        let (n, len) = (full.n_q(), Self::saved_len(&setup)?);
+        if saved.len() != len {
+            return Err(format!("ancf state: {} values, expected {len}", saved.len()));
+        }
+        let m = if setup.modes == 0 { n } else { setup.modes };
+        let mut state = State::new(0.0, &vec![0.0; m], &vec![0.0; m], 0);
+        let (state_part, basis_part) = saved.split_at(state.serialized_len());
+        state.read_from(state_part).map_err(|e| format!("ancf state: {e}"))?;
+        let basis = (setup.modes > 0).then(|| Arc::new(read_basis(basis_part, n, m)));
+        let body = LiquidSystem::new(full, basis).map_err(|e| format!("ancf modes: {e}"))?;
         let window_matrix = WindowMatrix::default();
         Ok(AncfLiquid { setup, params, body, state, integrator: None, window_matrix })
     }
 
-    /// Length of [`AncfLiquid::saved_state`] for `setup`.
+    /// Length of [`AncfLiquid::saved_state`] for `setup`: the integrator state, and
+    /// with modes the basis (q_s, Φ, ω²: a fresh instance cannot rebuild it without
+    /// settling again).
     pub fn saved_len(setup: &AncfSetup) -> Result<usize, String> {
-        let n = dynamics::System::n_q(&setup.body()?);
-        Ok(State::new(0.0, &vec![0.0; n], &vec![0.0; n], 0).serialized_len())
+        let n = setup.body()?.n_q();
+        let m = if setup.modes == 0 { n } else { setup.modes };
+        let state = State::new(0.0, &vec![0.0; m], &vec![0.0; m], 0).serialized_len();
+        let basis = if setup.modes == 0 { 0 } else { n + n * m + m };
+        Ok(state + basis)
     }
 
-    /// The integrator state, serialized.
+    /// The integrator state and the modal basis, serialized.
     pub fn saved_state(&self) -> Vec<f64> {
-        self.state.to_vec()
+        let mut saved = self.state.to_vec();
+        if let Some(b) = self.body.basis() {
+            saved.extend_from_slice(&b.rest);
+            saved.extend_from_slice(b.shapes.as_slice());
+            saved.extend_from_slice(&b.eigenvalues);
+        }
+        saved
     }
 
     /// The setup it was built from.
@@ -241,10 +273,14 @@ impl AncfLiquid {
         &self.setup
     }
 
-    /// The liquid body, at the tank motion last set (a monolithic solve with a vehicle
-    /// builds its system from a clone of it).
-    pub fn body(&self) -> &LiquidBody {
-        &self.body
+    /// The full liquid body, at the tank motion last set (a monolithic solve with a
+    /// vehicle builds its system from a clone of it); None when it runs reduced to
+    /// modes, whose state is not the body's.
+    pub fn body(&self) -> Option<&LiquidBody> {
+        match &self.body {
+            LiquidSystem::Full(b) => Some(b),
+            LiquidSystem::Modal(_) => None,
+        }
     }
 
     /// The integrator state: free coordinates, velocities, accelerations.
@@ -344,7 +380,7 @@ pub enum AdvanceError {
 /// restored state replays bit for bit whether the cache is there or not.
 fn start_matrix(
     integrator: &mut GeneralizedAlpha,
-    body: &mut LiquidBody,
+    body: &mut LiquidSystem,
     state: &State,
     cache: &mut Option<(WindowKey, StepMatrix)>,
     start: TankMotion,
@@ -366,11 +402,22 @@ fn start_matrix(
 
 fn liquid_integrator<'a>(
     slot: &'a mut Option<GeneralizedAlpha>,
-    body: &LiquidBody,
+    body: &LiquidSystem,
     params: &Params,
 ) -> Result<&'a mut GeneralizedAlpha, Error> {
     if slot.is_none() {
         *slot = Some(GeneralizedAlpha::new(body, *params)?);
     }
     Ok(slot.as_mut().expect("built above"))
+}
+
+/// The modal basis of `n` coordinates and `m` modes from its serialized values.
+fn read_basis(values: &[f64], n: usize, m: usize) -> ModalBasis {
+    let (rest, tail) = values.split_at(n);
+    let (shapes, eigenvalues) = tail.split_at(n * m);
+    ModalBasis {
+        rest: rest.to_vec(),
+        shapes: DMatrix::from_column_slice(n, m, shapes),
+        eigenvalues: eigenvalues.to_vec(),
+    }
 }

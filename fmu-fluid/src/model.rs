@@ -32,6 +32,7 @@ struct Ports {
     fidelity: u32,
     mesh_n: [u32; 3],
     solver_step: u32,
+    modes: u32,
     bulk_modulus: u32,
     viscosity: u32,
     contact_stiffness: u32,
@@ -77,6 +78,7 @@ fn ports() -> &'static Ports {
             fidelity: t.integer_vr("fidelity"),
             mesh_n: std::array::from_fn(|i| t.integer_vr(&format!("mesh.n[{}]", i + 1))),
             solver_step: t.real_vr("solver.step"),
+            modes: t.integer_vr("liquid.modes"),
             bulk_modulus: t.real_vr("liquid.bulk_modulus"),
             viscosity: t.real_vr("liquid.viscosity"),
             contact_stiffness: t.real_vr("contact.stiffness"),
@@ -147,7 +149,10 @@ fn ancf_setup(values: &Values, shape: &TankShape, fill: f64) -> Result<AncfSetup
         ..ContactParams::default()
     };
     contact.validate().map_err(|e| ModelError::Invalid(e.to_string()))?;
-    Ok(AncfSetup { shape: *shape, fill, counts, params, contact, step })
+    let modes = values.integer[p.modes as usize];
+    let modes = usize::try_from(modes)
+        .map_err(|_| ModelError::Invalid(format!("liquid.modes = {modes} must not be negative")))?;
+    Ok(AncfSetup { shape: *shape, fill, counts, params, contact, step, modes })
 }
 
 impl Configuration {

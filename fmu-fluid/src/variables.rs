@@ -119,6 +119,14 @@ fn ancf_parameters() -> Vec<Var> {
             ty: VarType::Integer { start: DEFAULT_MESH[i], min: Some(1), max: Some(64) },
             depends: Depends::Nothing,
         });
+    v.push(Var {
+        name: "liquid.modes",
+        description: "ancf: modes of the modal reduction about the settled state (0: the full liquid); the lowest ones, near-zero circulation modes first",
+        causality: Causality::Parameter,
+        variability: Variability::Fixed,
+        ty: VarType::Integer { start: 0, min: Some(0), max: None },
+        depends: Depends::Nothing,
+    });
     v.extend([
         Var::parameter(
             "solver.step",

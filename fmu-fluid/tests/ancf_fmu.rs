@@ -136,7 +136,20 @@ fn a_lateral_step_of_0_3_g_sloshes_about_minus_m_a() {
 
 #[test]
 fn a_restored_state_replays_bit_for_bit() {
-    let mut i = initialized(FIDELITY_ANCF, LATERAL_MESH);
+    replays_bit_for_bit(initialized(FIDELITY_ANCF, LATERAL_MESH));
+}
+
+/// The modal liquid's FMU state carries its basis: a deserialized state in the same
+/// instance replays bit for bit.
+#[test]
+fn a_restored_modal_state_replays_bit_for_bit() {
+    let mut i = configured(FIDELITY_ANCF, SHAPE_BOX, LATERAL_MESH);
+    i.set_integer(&[integer("liquid.modes")], &[12]).unwrap();
+    i.exit_initialization_mode().expect("initializes");
+    replays_bit_for_bit(i);
+}
+
+fn replays_bit_for_bit(mut i: Instance<FluidModel>) {
     i.set_real(&[real("tank.a[2]")], &[0.3 * G]).unwrap();
     let h = 0.02;
     for n in 0..5 {

@@ -14,6 +14,7 @@
 //!   (cylinder, ellipsoidal ends, box), with its exact tangent ([`Contact`]).
 //! - [`LiquidBody`]: all of it as a [`dynamics::System`] over the free coordinates,
 //!   with the wall reaction as the wrench on the tank ([`wrench`]).
+//! - [`ModalLiquid`]: the body reduced to its lowest modes about a static state.
 //! - [`settle`], [`settle_ramped`]: static equilibrium (hydrostatic, or under a
 //!   steady acceleration reached by load steps).
 //! - [`observe`]: volume, smallest det J, centre of mass, kinetic energy.
@@ -31,12 +32,14 @@ pub mod internal;
 pub mod internal_tangent;
 mod mass;
 mod mesh;
+pub mod modal;
 mod motion;
 pub mod observe;
 mod params;
 pub mod pressure;
 pub mod reaction;
 mod statics;
+mod system;
 mod tank_mesh;
 mod walls;
 pub mod wrench;
@@ -48,11 +51,13 @@ pub use error::LiquidError;
 pub use ffr::{FfrBasis, WallConditions};
 pub use mass::{GlobalMass, ScalarSparse};
 pub use mesh::{BoxMesh, Mesh, NODE_DOFS};
+pub use modal::{ModalBasis, ModalLiquid};
 pub use motion::{FrameLoads, TankMotion, STANDARD_GRAVITY};
 pub use observe::Observation;
 pub use params::LiquidParams;
 pub use pressure::PressureSpace;
 pub use statics::{settle, settle_ramped, SettleParams, SettleReport};
+pub use system::LiquidSystem;
 pub use tank_mesh::{
     reference_quality, ReferenceQuality, Surface, TankFace, TankMesh, CHECK_ORDER,
 };

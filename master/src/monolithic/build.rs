@@ -120,7 +120,12 @@ impl Monolithic {
                         truck's payload (vehicle payload.mass, payload.inertia, payload.offset)"
                 .into());
         };
-        let (body, liquid_state) = (liquid.body().clone(), liquid.state().clone());
+        let Some(body) = liquid.body().cloned() else {
+            return Err("the monolithic mode needs the full liquid: set fluid liquid.modes = 0 \
+                        (a modal liquid's state is not the body's)"
+                .into());
+        };
+        let liquid_state = liquid.state().clone();
         let liquid_params = *liquid.integrator_params();
         // The truck again, its reference pose under the settled liquid's weight.
         copy_ports::<FluidModel, VehicleModel>(&WRENCH_PORTS, &fv, &mut vv);
