@@ -76,29 +76,35 @@ def test_ancf_box_settled_under_a_steady_acceleration(fmu_path):
     assert np.all(result["liquid.com[1]"] < -0.01)
 
 
-def test_ancf_truck_tank_carries_its_weight_and_a_lateral_load(fmu_path):
-    """The truck's cylinder tank (defaults: R 0.83 m, L 5.05 m, half full) with the
-    thesis's 48-element mesh, held by penalty contact. At rest it carries the rigid
-    liquid's weight (to the mesh volume's 6.6e-5). Under 0.05 g lateral, ramped over 1 s
-    and held for two periods of the first sloshing mode (1.6 s each), the liquid sloshes
-    about the rigid liquid's -m a: the mean lateral force over the hold is within 0.9 %, and
-    the liquid leans against the acceleration."""
-    start = {"fidelity": 2, "mesh.n[1]": 6, "mesh.n[2]": 4, "mesh.n[3]": 2, "solver.step": 0.01}
+def truck_tank_under_lateral_load(fmu_path, modes):
+    """The truck's cylinder tank (defaults: R 0.83 m, L 5.05 m, half full) as the ANCF
+    liquid on the thesis's 48-element mesh (reduced to `modes` modes, 0: full), under 0.05 g
+    lateral ramped over 1 s and held for two periods of the first sloshing mode (1.6 s
+    each), beside the rigid liquid. Returns (result, weight error, mean lateral force over
+    the hold, the rigid liquid's -m a, the hold's mask)."""
+    start = {"fidelity": 2, "mesh.n[1]": 6, "mesh.n[2]": 4, "mesh.n[3]": 2, "solver.step": 0.01,
+             "liquid.modes": modes}
     t = np.array([0.0, 0.2, 1.2, 4.4])
     a = np.array([0.0, 0.0, 0.05 * G, 0.05 * G])
     signal = np.array(list(zip(t, a)), dtype=[("time", float), ("tank.a[2]", float)])
 
-    def run(fidelity):
+    def run(start_values, output):
         return fmpy.simulate_fmu(fmu_path, stop_time=4.4, output_interval=0.02, input=signal,
-                                 start_values=dict(start, fidelity=fidelity),
-                                 output=WRENCH + COM + OBSERVABLES)
+                                 start_values=start_values, output=output)
 
-    rigid, ancf = run(1), run(2)
+    result, rigid = run(start, WRENCH + COM + OBSERVABLES), run({}, WRENCH)
     weight = -rigid["wrench.f[3]"][0]
-    weight_error = ancf["wrench.f[3]"][0] / -weight - 1
-    hold = ancf["time"] > 1.2 + 1e-9
-    mean = ancf["wrench.f[2]"][hold].mean()
-    load = rigid["wrench.f[2]"][-1]
+    hold = result["time"] > 1.2 + 1e-9
+    return (result, result["wrench.f[3]"][0] / -weight - 1, result["wrench.f[2]"][hold].mean(),
+            rigid["wrench.f[2]"][-1], hold)
+
+
+def test_ancf_truck_tank_carries_its_weight_and_a_lateral_load(fmu_path):
+    """Held by penalty contact, the tank's liquid at rest carries the rigid liquid's
+    weight (to the mesh volume's 6.6e-5); under the lateral load it sloshes about the rigid
+    liquid's -m a: the mean lateral force over the hold is within 0.9 %, and the liquid
+    leans against the acceleration."""
+    ancf, weight_error, mean, load, hold = truck_tank_under_lateral_load(fmu_path, 0)
     print(f"ancf truck tank: weight error {weight_error:.1e}; lateral force over the hold "
           f"{ancf['wrench.f[2]'][hold].min():.0f}..{ancf['wrench.f[2]'][hold].max():.0f} N, mean "
           f"{mean:.1f} N vs -m a = {load:.1f} N; centre of mass y "
@@ -110,26 +116,11 @@ def test_ancf_truck_tank_carries_its_weight_and_a_lateral_load(fmu_path):
 
 
 def test_modal_truck_tank_carries_its_weight_and_a_lateral_load(fmu_path):
-    """The same tank and load with the liquid reduced to its 20 lowest modes
-    (liquid.modes): at rest the wrench is the mesh's weight, and under 0.05 g lateral the
-    mean lateral force over the hold is the rigid liquid's -m a. Measured: weight 6.6e-5
-    (the mesh volume), mean force within 0.056 %. The liquid leans against the
-    acceleration, but by 0.47 cm against the continuum's 1.24 cm: the linearized stick
+    """The same with the liquid reduced to its 20 lowest modes (liquid.modes). Measured:
+    weight 6.6e-5 (the mesh volume), mean force within 0.056 %. The liquid leans against
+    the acceleration, but by 0.47 cm against the continuum's 1.24 cm: the linearized stick
     friction at the wall damps the slow lean (docs/validation.md)."""
-    start = {"fidelity": 2, "mesh.n[1]": 6, "mesh.n[2]": 4, "mesh.n[3]": 2, "solver.step": 0.01,
-             "liquid.modes": 20}
-    t = np.array([0.0, 0.2, 1.2, 4.4])
-    a = np.array([0.0, 0.0, 0.05 * G, 0.05 * G])
-    signal = np.array(list(zip(t, a)), dtype=[("time", float), ("tank.a[2]", float)])
-    result = fmpy.simulate_fmu(fmu_path, stop_time=4.4, output_interval=0.02, input=signal,
-                               start_values=start, output=WRENCH + COM + OBSERVABLES)
-    rigid = fmpy.simulate_fmu(fmu_path, stop_time=4.4, output_interval=0.02, input=signal,
-                              output=WRENCH)
-    weight = -rigid["wrench.f[3]"][0]
-    weight_error = result["wrench.f[3]"][0] / -weight - 1
-    hold = result["time"] > 1.2 + 1e-9
-    mean = result["wrench.f[2]"][hold].mean()
-    load = rigid["wrench.f[2]"][-1]
+    result, weight_error, mean, load, hold = truck_tank_under_lateral_load(fmu_path, 20)
     print(f"modal truck tank: weight error {weight_error:.1e}; mean lateral force {mean:.1f} N "
           f"vs -m a = {load:.1f} N; centre of mass y {result['liquid.com[2]'][hold].mean() * 100:.2f} cm")
     assert abs(weight_error) < 7e-5

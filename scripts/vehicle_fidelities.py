@@ -1,0 +1,85 @@
+#!/usr/bin/env python3
+"""The thesis's Table 4.3 analogue (issue 6): the truck's lane change (Sec. 2.9.2, 4.6.2)
+coupled by the master to fluid.fmu as the rigid liquid, the modal liquid (80 modes) and
+the full ANCF liquid (48 elements), run one after the other on this machine. Prints the
+wall time of each and its ratio to the rigid run's, and the largest difference of the
+tire normal and lateral forces and of the liquid's lateral centre of mass against the
+ANCF run (largest and RMS, the worst tire of each kind), each relative to the ANCF run's
+largest excursion from its start value.
+
+    scripts/build-fmus && python3 scripts/vehicle_fidelities.py
+
+Writes the table as markdown to --table.
+"""
+
+import argparse
+import pathlib
+import subprocess
+import sys
+import time
+
+import numpy as np
+from fmpy.util import read_csv
+
+ROOT = pathlib.Path(__file__).resolve().parent.parent
+SCENES = [  # (label, scene, output CSV)
+    ("rigid liquid", "scenes/truck_lane_change_rigid_fluid.toml", "out/truck_lane_change_rigid_fluid.csv"),
+    ("modal liquid, 80 modes", "scenes/truck_lane_change_modal.toml", "out/truck_lane_change_modal.csv"),
+    ("ANCF liquid, 48 elements", "scenes/truck_lane_change_ancf.toml", "out/truck_lane_change_ancf.csv"),
+]
+TIRES = ["vehicle.tire.normal[1]", "vehicle.tire.normal[2]", "vehicle.tire.normal[3]",
+         "vehicle.tire.normal[6]", "vehicle.tire.lateral[1]", "vehicle.tire.lateral[3]"]
+
+
+def run(master, scene):
+    clock = time.perf_counter()
+    subprocess.run([str(master), "run", str(ROOT / scene)], check=True, cwd=ROOT,
+                   stdout=subprocess.DEVNULL)
+    return time.perf_counter() - clock
+
+
+def relative_error(result, reference, name):
+    """(largest, RMS) difference over the reference's largest excursion."""
+    ref = reference[name]
+    diff, peak = result[name] - ref, np.max(np.abs(ref - ref[0]))
+    return np.max(np.abs(diff)) / peak, np.sqrt(np.mean(diff ** 2)) / peak
+
+
+def cell(errors):
+    """The worst (largest, RMS) of `errors` as 'max / RMS %'."""
+    return f"{max(e[0] for e in errors) * 100:.3g} / {max(e[1] for e in errors) * 100:.3g} %"
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--master", default=str(ROOT / "target/release/master"))
+    parser.add_argument("--table", default="out/vehicle_fidelities.md")
+    args = parser.parse_args()
+    if not pathlib.Path(args.master).exists():
+        subprocess.run(["cargo", "build", "--release", "-p", "master"], check=True, cwd=ROOT)
+    walls = []
+    for label, scene, _ in SCENES:
+        walls.append(run(args.master, scene))
+        print(f"{label}: {walls[-1]:.1f} s", flush=True)
+    results = [read_csv(str(ROOT / csv)) for _, _, csv in SCENES]
+    reference = results[-1]
+    lines = ["| liquid | wall time [s] | / rigid | tire normal force error, max / RMS | tire "
+             "lateral force error, max / RMS | liquid centre of mass y error, max / RMS |",
+             "|---|---|---|---|---|---|"]
+    for (label, _, _), result, wall in zip(SCENES, results, walls):
+        normal = cell([relative_error(result, reference, n) for n in TIRES[:4]])
+        lateral = cell([relative_error(result, reference, n) for n in TIRES[4:]])
+        com = ("—" if "fluid.liquid.com[2]" not in result.dtype.names
+               else cell([relative_error(result, reference, "fluid.liquid.com[2]")]))
+        cells = [label, f"{wall:.1f}", f"{wall / walls[0]:.1f}"]
+        cells += ["reference"] * 3 if result is reference else [normal, lateral, com]
+        lines.append("| " + " | ".join(cells) + " |")
+    table = "\n".join(lines)
+    print(table)
+    path = ROOT / args.table
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(table + "\n")
+
+
+if __name__ == "__main__":
+    sys.exit(main())
