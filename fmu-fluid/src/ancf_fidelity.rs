@@ -93,6 +93,15 @@ impl AncfSetup {
         LiquidBody::with_contact(mesh, dofs, self.params, contact).map_err(fail)
     }
 
+    /// Coordinates the integrator advances for a liquid of `n`: n, or the modes.
+    fn integrated_count(&self, n: usize) -> usize {
+        if self.modes == 0 {
+            n
+        } else {
+            self.modes
+        }
+    }
+
     /// The hydrostatic settle's parameters (see [`CONTACT_SETTLE_SHIFT`]).
     fn settle_params(&self) -> SettleParams {
         match self.shape {
@@ -232,11 +241,12 @@ impl AncfLiquid {
     pub fn restored(setup: AncfSetup, saved: &[f64]) -> Result<AncfLiquid, String> {
         let params = setup.integrator_params()?;
         let full = setup.body()?;
-        let (n, len) = (full.n_q(), Self::saved_len(&setup)?);
+        let n = full.n_q();
+        let len = saved_len_of(&setup, n);
         if saved.len() != len {
             return Err(format!("ancf state: {} values, expected {len}", saved.len()));
         }
-        let m = if setup.modes == 0 { n } else { setup.modes };
+        let m = setup.integrated_count(n);
         let mut state = State::new(0.0, &vec![0.0; m], &vec![0.0; m], 0);
         let (state_part, basis_part) = saved.split_at(state.serialized_len());
         state.read_from(state_part).map_err(|e| format!("ancf state: {e}"))?;
@@ -250,11 +260,7 @@ impl AncfLiquid {
     /// with modes the basis (q_s, Φ, ω²: a fresh instance cannot rebuild it without
     /// settling again).
     pub fn saved_len(setup: &AncfSetup) -> Result<usize, String> {
-        let n = setup.body()?.n_q();
-        let m = if setup.modes == 0 { n } else { setup.modes };
-        let state = State::new(0.0, &vec![0.0; m], &vec![0.0; m], 0).serialized_len();
-        let basis = if setup.modes == 0 { 0 } else { n + n * m + m };
-        Ok(state + basis)
+        Ok(saved_len_of(setup, setup.body()?.n_q()))
     }
 
     /// The integrator state and the modal basis, serialized.
@@ -409,6 +415,14 @@ fn liquid_integrator<'a>(
         *slot = Some(GeneralizedAlpha::new(body, *params)?);
     }
     Ok(slot.as_mut().expect("built above"))
+}
+
+/// [`AncfLiquid::saved_len`] for a liquid of `n` coordinates.
+fn saved_len_of(setup: &AncfSetup, n: usize) -> usize {
+    let m = setup.integrated_count(n);
+    let state = State::new(0.0, &vec![0.0; m], &vec![0.0; m], 0).serialized_len();
+    let basis = if setup.modes == 0 { 0 } else { n + n * m + m };
+    state + basis
 }
 
 /// The modal basis of `n` coordinates and `m` modes from its serialized values.

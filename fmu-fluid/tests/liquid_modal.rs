@@ -41,7 +41,8 @@ fn modal_tangent_matches_differences() {
     let eta = rng.vector(24, 1e-4);
     let mut state = State::for_system(&modal, 0.0, &eta, &rng.vector(24, 0.01)).unwrap();
     state.vdot.copy_from_slice(&rng.vector(24, 0.1));
-    let report = check_tangent(&mut modal, &state, 1e-6).expect("tangent check");
+    // Measured 4.9e-10: the reduced system is linear in η, so only rounding is left.
+    let report = check_tangent(&mut modal, &state, 1e-8).expect("tangent check");
     eprintln!("modal check_tangent: {report:?}");
 }
 
@@ -62,9 +63,9 @@ fn modes_are_orthonormal_and_carry_the_full_spectrum() {
     let diag = nalgebra::DMatrix::from_diagonal(&nalgebra::DVector::from_column_slice(eig));
     let k_err = (&stiffness - diag).amax() / eig.iter().fold(0.0_f64, |a, b| a.max(b.abs()));
     eprintln!("Φᵀ M Φ − I: {mass_err:.1e}; Φᵀ K Φ − diag(ω²): {k_err:.1e}");
-    assert!(mass_err < 1e-10 && k_err < 1e-8, "{mass_err:e} {k_err:e}");
-    // The first sloshing mode of the box (liquid_sloshing_frequency: ω = 5.3031 rad/s
-    // on this mesh) is among the 40.
+    assert!(mass_err < 1e-13 && k_err < 1e-12, "{mass_err:e} {k_err:e}"); // 2.4e-15, 4.7e-14
+                                                                          // The first sloshing mode of the box (liquid_sloshing_frequency: ω = 5.3031 rad/s
+                                                                          // on this mesh) is among the 40.
     let theory =
         (STANDARD_GRAVITY * std::f64::consts::PI * (std::f64::consts::PI * 0.5).tanh()).sqrt();
     let nearest = eig.iter().map(|l| l.max(0.0).sqrt()).fold(f64::INFINITY, |best, w| {

@@ -73,10 +73,48 @@ pub struct LiquidBody {
     passes: Vec<Pass>,
     element_free: Vec<[usize; COORDINATE_COUNT]>,
     contact: Option<Contact>,
-    /// ANCF/FFR coordinates (fidelity ancf-ffr): the integrator's q are the basis's,
+    /// ANCF/FFR coordinates (a study, not a fidelity yet): the integrator's q are the basis's,
     /// and `dofs` leaves every ANCF coordinate free.
     ffr: Option<FfrBasis>,
     work: Work,
+}
+
+/// The map between the integrator's free coordinates and the global ANCF ones: the
+/// selection `dofs` (fixed coordinates dropped), or e = e_o + B q in ANCF/FFR ones.
+#[derive(Clone, Copy)]
+struct FreeMap<'a> {
+    dofs: &'a Dofs,
+    ffr: Option<&'a FfrBasis>,
+}
+
+impl FreeMap<'_> {
+    fn count(&self) -> usize {
+        self.ffr.map_or_else(|| self.dofs.free_count(), FfrBasis::count)
+    }
+
+    /// Coordinates `q` into `e`, whose fixed entries hold their reference values.
+    fn expand(&self, q: &[f64], e: &mut [f64]) {
+        match self.ffr {
+            Some(b) => b.expand(q, e),
+            None => self.dofs.expand(q, e),
+        }
+    }
+
+    /// Rates `v` into `e_dot`, whose fixed entries hold zero.
+    fn expand_rate(&self, v: &[f64], e_dot: &mut [f64]) {
+        match self.ffr {
+            Some(b) => b.expand_rate(v, e_dot),
+            None => self.dofs.expand(v, e_dot),
+        }
+    }
+
+    /// The free components Bᵀ f of the global generalized force `f` into `out`.
+    fn restrict(&self, f: &[f64], out: &mut [f64]) {
+        match self.ffr {
+            Some(b) => b.restrict(f, out),
+            None => self.dofs.restrict(f, out),
+        }
+    }
 }
 
 fn quadratures(mesh: &Mesh, order: usize) -> Result<Vec<ElementQuadrature>, LiquidError> {
@@ -206,12 +244,13 @@ impl LiquidBody {
         self.ffr.as_ref()
     }
 
+    fn free_map(&self) -> FreeMap<'_> {
+        FreeMap { dofs: &self.dofs, ffr: self.ffr.as_ref() }
+    }
+
     /// Number of coordinates the integrator sees (free ANCF or free ANCF/FFR ones).
     pub fn free_count(&self) -> usize {
-        match &self.ffr {
-            Some(b) => b.count(),
-            None => self.dofs.free_count(),
-        }
+        self.free_map().count()
     }
 
     /// The penalty pass and, if its order differs, a separate viscous pass; with a
@@ -310,20 +349,14 @@ impl LiquidBody {
     /// All global coordinates for free coordinates `q` (fixed ones at reference).
     pub fn global_coordinates(&self, q: &[f64]) -> Vec<f64> {
         let mut e = self.mesh.reference().to_vec();
-        match &self.ffr {
-            Some(b) => b.expand(q, &mut e),
-            None => self.dofs.expand(q, &mut e),
-        }
+        self.free_map().expand(q, &mut e);
         e
     }
 
     /// All global velocities for free velocities `v` (fixed ones zero).
     pub fn global_velocities(&self, v: &[f64]) -> Vec<f64> {
         let mut e_dot = vec![0.0; self.mesh.coordinate_count()];
-        match &self.ffr {
-            Some(b) => b.expand_rate(v, &mut e_dot),
-            None => self.dofs.expand(v, &mut e_dot),
-        }
+        self.free_map().expand_rate(v, &mut e_dot);
         e_dot
     }
 
@@ -331,10 +364,7 @@ impl LiquidBody {
     /// (the fixed rows dropped, or projected on the ANCF/FFR coordinates).
     pub fn free_force(&self, global: &[f64]) -> Vec<f64> {
         let mut f = vec![0.0; self.free_count()];
-        match &self.ffr {
-            Some(b) => b.restrict(global, &mut f),
-            None => self.dofs.restrict(global, &mut f),
-        }
+        self.free_map().restrict(global, &mut f);
         f
     }
 
@@ -346,16 +376,12 @@ impl LiquidBody {
                 return Err(LiquidError::Length { what, got: len, expected: n });
             }
         }
+        // The fields apart: the map borrows dofs and ffr, the scratch is written.
+        let map = FreeMap { dofs: &self.dofs, ffr: self.ffr.as_ref() };
         let w = &mut self.work;
-        if let Some(b) = &self.ffr {
-            b.expand(x.q, &mut w.e);
-            b.expand_rate(x.v, &mut w.e_dot);
-            b.expand_rate(x.vdot, &mut w.e_ddot);
-            return Ok(());
-        }
-        self.dofs.expand(x.q, &mut w.e);
-        self.dofs.expand(x.v, &mut w.e_dot);
-        self.dofs.expand(x.vdot, &mut w.e_ddot);
+        map.expand(x.q, &mut w.e);
+        map.expand_rate(x.v, &mut w.e_dot);
+        map.expand_rate(x.vdot, &mut w.e_ddot);
         Ok(())
     }
 
@@ -571,10 +597,7 @@ impl System for LiquidBody {
 
     fn residual(&mut self, _t: f64, x: &Point, r: &mut [f64]) -> Result<(), ModelError> {
         self.global_residual(x)?;
-        match &self.ffr {
-            Some(b) => b.restrict(&self.work.r, r),
-            None => self.dofs.restrict(&self.work.r, r),
-        }
+        self.free_map().restrict(&self.work.r, r);
         Ok(())
     }
 

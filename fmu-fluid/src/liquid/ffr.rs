@@ -139,19 +139,12 @@ impl FfrBasis {
             })
             .collect();
         for w in walls {
-            if w.axis > 2 {
-                return Err(LiquidError::InvalidMesh(format!(
-                    "wall axis {} is not 0, 1 or 2",
-                    w.axis
-                )));
-            }
-            for (n, cols) in nodes.iter_mut().enumerate() {
-                if (mesh.node_position(n)[w.axis] - w.position).abs() <= tolerance {
-                    cols[w.axis].index = FIXED;
-                    if conditions == WallConditions::Exact {
-                        for b in (0..3).filter(|&b| b != w.axis) {
-                            cols[3 + b].index = FIXED;
-                        }
+            for n in w.nodes(mesh, tolerance)? {
+                let cols = &mut nodes[n];
+                cols[w.axis].index = FIXED;
+                if conditions == WallConditions::Exact {
+                    for b in (0..3).filter(|&b| b != w.axis) {
+                        cols[3 + b].index = FIXED;
                     }
                 }
             }

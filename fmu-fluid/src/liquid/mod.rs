@@ -8,8 +8,9 @@
 //!   [`internal_tangent`] their analytic tangent.
 //! - [`TankMotion`]: the tank's motion and the exact inertial loads it causes.
 //! - [`Dofs`], [`Wall`]: frictionless flat walls as fixed coordinates.
-//! - [`FfrBasis`]: the ANCF/FFR coordinates (fidelity "ancf-ffr": nodal displacements
-//!   and infinitesimal rotations, thesis Ch. 4), a constant map into the ANCF ones.
+//! - [`FfrBasis`]: the ANCF/FFR coordinates (nodal displacements and infinitesimal
+//!   rotations, thesis Ch. 4), a constant map into the ANCF ones; a study, not yet a
+//!   fidelity (they lock, docs/validation.md).
 //! - [`contact`]: fluid–tank penalty contact with friction at boundary-face points
 //!   (cylinder, ellipsoidal ends, box), with its exact tangent ([`Contact`]).
 //! - [`LiquidBody`]: all of it as a [`dynamics::System`] over the free coordinates,

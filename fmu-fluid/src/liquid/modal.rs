@@ -264,6 +264,18 @@ pub struct ModalLiquid {
     body: LiquidBody,
     basis: Arc<ModalBasis>,
     operators: Arc<Operators>,
+    /// D and K for the frame loads they were made for: the motion is held over a
+    /// sub-step, so its Newton iterations share them.
+    reduced: Option<Box<ReducedBlocks>>,
+}
+
+/// The reduced D and K under the frame loads 2ω̃ (`coriolis`) and X (`transport`).
+#[derive(Clone, Debug)]
+struct ReducedBlocks {
+    coriolis: Matrix3<f64>,
+    transport: Matrix3<f64>,
+    damping: DMatrix<f64>,
+    stiffness: DMatrix<f64>,
 }
 
 impl ModalLiquid {
@@ -283,7 +295,7 @@ impl ModalLiquid {
             ));
         }
         let operators = Arc::new(Operators::new(&mut body, &basis)?);
-        Ok(ModalLiquid { body, basis, operators })
+        Ok(ModalLiquid { body, basis, operators, reduced: None })
     }
 
     /// The full body.
@@ -328,11 +340,21 @@ impl ModalLiquid {
     }
 
     /// The reduced D and K under the body's current tank motion.
-    fn damping_and_stiffness(&self) -> (DMatrix<f64>, DMatrix<f64>) {
-        let (o, loads) = (&self.operators, self.body.motion().frame_loads());
-        let damping = &o.damping + combine(&o.inertia, &loads.coriolis);
-        let stiffness = &o.stiffness + combine(&o.inertia, &loads.transport);
-        (damping, stiffness)
+    fn damping_and_stiffness(&mut self) -> (&DMatrix<f64>, &DMatrix<f64>) {
+        let loads = self.body.motion().frame_loads();
+        let fresh = matches!(&self.reduced,
+            Some(r) if r.coriolis == loads.coriolis && r.transport == loads.transport);
+        if !fresh {
+            let o = &self.operators;
+            self.reduced = Some(Box::new(ReducedBlocks {
+                coriolis: loads.coriolis,
+                transport: loads.transport,
+                damping: &o.damping + combine(&o.inertia, &loads.coriolis),
+                stiffness: &o.stiffness + combine(&o.inertia, &loads.transport),
+            }));
+        }
+        let r = self.reduced.as_ref().expect("made above");
+        (&r.damping, &r.stiffness)
     }
 }
 
@@ -343,10 +365,12 @@ impl System for ModalLiquid {
 
     fn residual(&mut self, _t: f64, x: &Point, r: &mut [f64]) -> Result<(), ModelError> {
         self.check(x)?;
-        let (o, loads) = (&self.operators, self.body.motion().frame_loads());
-        let (damping, stiffness) = self.damping_and_stiffness();
+        let loads = self.body.motion().frame_loads();
         let vec = |s: &[f64]| DVector::from_column_slice(s);
-        let mut out = &o.mass * vec(x.vdot) + damping * vec(x.v) + stiffness * vec(x.q);
+        let (damping, stiffness) = self.damping_and_stiffness();
+        let mut out = damping * vec(x.v) + stiffness * vec(x.q);
+        let o = &self.operators;
+        out += &o.mass * vec(x.vdot);
         out += combine_vectors(&o.static_load, &(loads.transport - o.transport));
         for (a, t) in o.translation.iter().enumerate() {
             out -= t * (loads.specific_force[a] - o.specific_force[a]);
@@ -366,10 +390,12 @@ impl System for ModalLiquid {
 
     fn tangent(&mut self, _t: f64, x: &Point, jac: &mut Tangent) -> Result<Blocks, ModelError> {
         self.check(x)?;
+        let m = self.basis.modes();
+        let operators = Arc::clone(&self.operators);
         let (damping, stiffness) = self.damping_and_stiffness();
-        let mass = &self.operators.mass;
-        for j in 0..self.basis.modes() {
-            for i in 0..self.basis.modes() {
+        let mass = &operators.mass;
+        for j in 0..m {
+            for i in 0..m {
                 jac.add(Block::Mass, i, j, mass[(i, j)]);
                 jac.add(Block::Damping, i, j, damping[(i, j)]);
                 jac.add(Block::Stiffness, i, j, stiffness[(i, j)]);

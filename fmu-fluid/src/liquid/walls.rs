@@ -39,6 +39,21 @@ impl BoxMesh {
     }
 }
 
+impl Wall {
+    /// The nodes of `mesh` whose reference position lies on the wall (within
+    /// `tolerance` \[m\]).
+    pub fn nodes(&self, mesh: &Mesh, tolerance: f64) -> Result<Vec<usize>, LiquidError> {
+        if self.axis > 2 {
+            return Err(LiquidError::InvalidMesh(format!(
+                "wall axis {} is not 0, 1 or 2",
+                self.axis
+            )));
+        }
+        let on = |n: &usize| (mesh.node_position(*n)[self.axis] - self.position).abs() <= tolerance;
+        Ok((0..mesh.node_count()).filter(on).collect())
+    }
+}
+
 /// Which global coordinates are free, and the map between global and free indices.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Dofs {
@@ -65,19 +80,11 @@ impl Dofs {
     pub fn walls(mesh: &Mesh, walls: &[Wall], tolerance: f64) -> Result<Dofs, LiquidError> {
         let mut fixed = vec![false; mesh.coordinate_count()];
         for w in walls {
-            if w.axis > 2 {
-                return Err(LiquidError::InvalidMesh(format!(
-                    "wall axis {} is not 0, 1 or 2",
-                    w.axis
-                )));
-            }
-            for n in 0..mesh.node_count() {
-                if (mesh.node_position(n)[w.axis] - w.position).abs() <= tolerance {
-                    let base = NODE_DOFS * n + w.axis;
-                    fixed[base] = true;
-                    for slot in (1..4).filter(|&s| s != 1 + w.axis) {
-                        fixed[base + 3 * slot] = true;
-                    }
+            for n in w.nodes(mesh, tolerance)? {
+                let base = NODE_DOFS * n + w.axis;
+                fixed[base] = true;
+                for slot in (1..4).filter(|&s| s != 1 + w.axis) {
+                    fixed[base + 3 * slot] = true;
                 }
             }
         }
