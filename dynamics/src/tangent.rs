@@ -13,9 +13,16 @@
 //! and accumulates it into the compressed-column values in place, so assembly
 //! allocates nothing. Coordinates and constraints a model writes are local: a
 //! composite system shifts them with [`Pattern::with_offset`] / [`Tangent::with_offset`].
+//!
+//! Finding an entry's slot is a binary search in its column. A model whose assembly
+//! adds the same entries in the same order every time (a finite-element mesh) runs
+//! it inside [`Tangent::with_sequence`]: the slots are then recorded on the first
+//! assembly and read back in order afterwards, each checked against its (row, col),
+//! so a changed sequence only costs the searches again, never a wrong entry.
 
 use crate::system::Block;
 use faer::sparse::{SparseColMatRef, SymbolicSparseColMat, SymbolicSparseColMatRef};
+use std::collections::HashMap;
 use std::ops::Range;
 
 /// Builder of the Jacobian sparsity pattern: every (row, column) any block may hold.
@@ -122,6 +129,43 @@ impl Pattern {
     }
 }
 
+/// Index into the values of entry (row, col) of `symbolic`, if it is in the pattern.
+fn slot_in(symbolic: SymbolicSparseColMatRef<'_, usize>, row: usize, col: usize) -> Option<usize> {
+    let ptr = symbolic.col_ptr();
+    let (start, end) = (*ptr.get(col)?, *ptr.get(col + 1)?);
+    let rows = &symbolic.row_idx()[start..end];
+    rows.binary_search(&row).ok().map(|k| start + k)
+}
+
+impl Recording {
+    /// The slot of the next entry, (row, col): the recorded one if it is the same
+    /// entry, else searched and recorded in its place.
+    #[inline]
+    fn slot(
+        &mut self,
+        symbolic: SymbolicSparseColMatRef<'_, usize>,
+        row: usize,
+        col: usize,
+    ) -> Option<usize> {
+        let at = self.position;
+        self.position += 1;
+        // Rows, columns and slots fit u32: with_sequence checks the sizes.
+        let (r, c) = (row as u32, col as u32);
+        if let Some(&(er, ec, slot)) = self.sequence.entries.get(at) {
+            if (er, ec) == (r, c) {
+                return (slot != NO_SLOT).then_some(slot as usize);
+            }
+        }
+        let slot = slot_in(symbolic, row, col);
+        let recorded = (r, c, slot.map_or(NO_SLOT, |s| s as u32));
+        match self.sequence.entries.get_mut(at) {
+            Some(e) => *e = recorded,
+            None => self.sequence.entries.push(recorded),
+        }
+        slot
+    }
+}
+
 /// Where a [`Tangent::add`] outside the declared [`Pattern`] went.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct PatternMiss {
@@ -147,6 +191,26 @@ pub struct Tangent {
     weight_t: f64,
     diag_slots: Vec<usize>,
     miss: Option<PatternMiss>,
+    /// Recorded sequences by (coordinate offset, key), and the one being written.
+    sequences: HashMap<(usize, usize), Sequence>,
+    recording: Option<Recording>,
+}
+
+/// The (row, col, slot) of each entry an assembly added, in order.
+#[derive(Clone, Debug, Default)]
+struct Sequence {
+    entries: Vec<(u32, u32, u32)>,
+}
+
+/// Slot marking an entry outside the pattern in a [`Sequence`].
+const NO_SLOT: u32 = u32::MAX;
+
+/// A sequence being replayed (and extended or corrected) at `position`.
+#[derive(Clone, Debug)]
+struct Recording {
+    key: (usize, usize),
+    sequence: Sequence,
+    position: usize,
 }
 
 impl Tangent {
@@ -166,6 +230,8 @@ impl Tangent {
             weight_t: 1.0,
             diag_slots: Vec::with_capacity(n_q),
             miss: None,
+            sequences: HashMap::new(),
+            recording: None,
         };
         t.diag_slots =
             (0..n_q).map(|i| t.slot(i, i).expect("diagonal is in the pattern")).collect();
@@ -225,13 +291,35 @@ impl Tangent {
         out
     }
 
+    /// Runs `f`, whose additions are recorded under `key` (with the current
+    /// coordinate offset) and replayed on the next call with the same key; see the
+    /// module documentation. Nested calls record into the outermost sequence.
+    pub fn with_sequence<R>(&mut self, key: usize, f: impl FnOnce(&mut Tangent) -> R) -> R {
+        let fits = [self.n_q + self.n_c, self.values.len()].iter().all(|&n| n < NO_SLOT as usize);
+        if self.recording.is_some() || !fits {
+            return f(self);
+        }
+        let key = (self.q_off, key);
+        let sequence = self.sequences.remove(&key).unwrap_or_default();
+        self.recording = Some(Recording { key, sequence, position: 0 });
+        let out = f(self);
+        if let Some(mut r) = self.recording.take() {
+            r.sequence.entries.truncate(r.position);
+            self.sequences.insert(r.key, r.sequence);
+        }
+        out
+    }
+
     #[inline]
     fn accumulate(&mut self, block: Block, row: usize, col: usize, value: f64) {
-        if value == 0.0 {
-            return;
-        }
-        match self.slot(row, col) {
+        let slot = match &mut self.recording {
+            Some(r) => r.slot(self.symbolic.as_ref(), row, col),
+            None if value == 0.0 => return,
+            None => slot_in(self.symbolic.as_ref(), row, col),
+        };
+        match slot {
             Some(s) => self.values[s] += value,
+            None if value == 0.0 => {}
             None => {
                 self.miss.get_or_insert(PatternMiss { block, row, col });
             }
@@ -240,10 +328,7 @@ impl Tangent {
 
     /// Index into the values of global entry (row, col), if it is in the pattern.
     fn slot(&self, row: usize, col: usize) -> Option<usize> {
-        let ptr = self.symbolic.col_ptr();
-        let (start, end) = (*ptr.get(col)?, *ptr.get(col + 1)?);
-        let rows = &self.symbolic.row_idx()[start..end];
-        rows.binary_search(&row).ok().map(|k| start + k)
+        slot_in(self.symbolic.as_ref(), row, col)
     }
 
     /// Zeroes the values and sets the block weights (M, D, K, C_q) and that of C_qᵀ.
@@ -288,5 +373,64 @@ impl Tangent {
             .iter()
             .copied()
             .zip(self.values[range].iter().copied())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A 3-coordinate pattern: the diagonal and (0, 2), (2, 0).
+    fn tangent() -> Tangent {
+        let mut p = Pattern::new(3, 0);
+        p.qq(0, 2);
+        p.qq(2, 0);
+        Tangent::new(p)
+    }
+
+    fn entries(t: &Tangent) -> Vec<f64> {
+        (0..3).flat_map(|i| (0..3).map(move |j| (i, j))).map(|(i, j)| t.get(i, j)).collect()
+    }
+
+    fn assemble(t: &mut Tangent, order: &[(usize, usize, f64)]) {
+        t.reset([1.0, 2.0, 3.0, 1.0], 1.0);
+        for &(i, j, v) in order {
+            t.add(Block::Stiffness, i, j, v);
+            t.add(Block::Damping, i, j, v);
+        }
+    }
+
+    /// Replayed, reordered or shortened, a sequence adds what the searches add.
+    #[test]
+    fn a_recorded_sequence_adds_what_searching_adds() {
+        let order = [(0, 0, 1.0), (0, 2, 2.0), (2, 0, 0.0), (1, 1, 3.0), (2, 2, 4.0)];
+        let mut plain = tangent();
+        assemble(&mut plain, &order);
+        let expected = entries(&plain);
+        assert_eq!(expected, [5.0, 0.0, 10.0, 0.0, 15.0, 0.0, 0.0, 0.0, 20.0]);
+        let mut recorded = tangent();
+        for _ in 0..3 {
+            recorded.with_sequence(7, |t| assemble(t, &order));
+            assert_eq!(entries(&recorded), expected);
+        }
+        let reversed: Vec<_> = order.iter().rev().copied().collect();
+        recorded.with_sequence(7, |t| assemble(t, &reversed));
+        assert_eq!(entries(&recorded), expected);
+        recorded.with_sequence(7, |t| assemble(t, &order[..2]));
+        assert_eq!(entries(&recorded), [5.0, 0.0, 10.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]);
+        recorded.with_sequence(7, |t| assemble(t, &order));
+        assert_eq!(entries(&recorded), expected);
+    }
+
+    /// An entry outside the pattern is a miss on every replay, unless it is zero.
+    #[test]
+    fn a_recorded_sequence_reports_entries_outside_the_pattern() {
+        let mut t = tangent();
+        for _ in 0..2 {
+            t.with_sequence(0, |t| assemble(t, &[(1, 2, 0.0)]));
+            assert_eq!(t.miss(), None);
+            t.with_sequence(0, |t| assemble(t, &[(1, 2, 1.0)]));
+            assert_eq!(t.miss(), Some(PatternMiss { block: Block::Stiffness, row: 1, col: 2 }));
+        }
     }
 }

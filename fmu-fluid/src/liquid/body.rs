@@ -623,7 +623,8 @@ impl System for LiquidBody {
     }
 
     fn tangent(&mut self, _t: f64, x: &Point, jac: &mut Tangent) -> Result<Blocks, ModelError> {
-        self.assemble(x, jac)?;
+        // The mesh adds the same entries in the same order every time.
+        jac.with_sequence(0, |jac| self.assemble(x, jac))?;
         Ok(Block::Mass | Block::Damping | Block::Stiffness)
     }
 }
