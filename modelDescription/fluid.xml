@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="tankslosh.fluid" guid="{08627abf-6779-33b2-4d6a-8124dd248f47}" description="Liquid cargo in a vehicle tank: takes the tank&apos;s motion, returns the wrench of the liquid on the tank" author="tankslosh" version="0.1.0" generationTool="tankslosh fmi2 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="tankslosh.fluid" guid="{428e934c-0849-cfdd-7cf5-96f31012b288}" description="Liquid cargo in a vehicle tank: takes the tank&apos;s motion, returns the wrench of the liquid on the tank" author="tankslosh" version="0.1.0" generationTool="tankslosh fmi2 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="fluid" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="2" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -289,30 +289,34 @@
       <Real unit="s" min="0.0" start="0.002"/>
     </ScalarVariable>
     <!-- 55 -->
+    <ScalarVariable name="solver.reuse_jacobian" valueReference="0" description="ancf: keep the Newton matrix across communication points (about 1.6 times faster alone); a restored FMU state then replays to the Newton tolerance, not bit for bit, so leave it off under a master that rolls back" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <!-- 56 -->
     <ScalarVariable name="liquid.bulk_modulus" valueReference="48" description="ancf: incompressibility penalty k of U = k/2 int (J - 1)^2 dV0 (thesis Eq. 2.4)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa" min="0.0" start="100000000.0"/>
     </ScalarVariable>
-    <!-- 56 -->
+    <!-- 57 -->
     <ScalarVariable name="liquid.viscosity" valueReference="49" description="ancf: dynamic viscosity of the Navier-Stokes stress (water: 1e-3)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa.s" min="0.0" start="0.001"/>
     </ScalarVariable>
-    <!-- 57 -->
+    <!-- 58 -->
     <ScalarVariable name="contact.stiffness" valueReference="50" description="ancf, curved tanks: penalty stiffness K of the wall traction K d^1.5, in Pa/m^1.5 (0.4 mm under the half-full truck tank&apos;s 8 kPa)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" start="1000000000.0"/>
     </ScalarVariable>
-    <!-- 58 -->
+    <!-- 59 -->
     <ScalarVariable name="contact.friction" valueReference="51" description="ancf, curved tanks: Coulomb friction coefficient between liquid and wall (thesis Sec. 3.3.1: 0.5)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" start="0.5"/>
     </ScalarVariable>
-    <!-- 59 -->
+    <!-- 60 -->
     <ScalarVariable name="liquid.volume_error" valueReference="52" description="Relative volume error v/V0 - 1 of the liquid (0 for rigid)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- 60 -->
+    <!-- 61 -->
     <ScalarVariable name="liquid.min_det_j" valueReference="53" description="Smallest element Jacobian determinant det J at the penalty points (1 for rigid)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
-    <!-- 61 -->
+    <!-- 62 -->
     <ScalarVariable name="liquid.kinetic_energy" valueReference="54" description="Kinetic energy of the liquid relative to the tank frame (0 for rigid)" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
@@ -328,20 +332,20 @@
       <Unknown index="38" dependencies=""/>
       <Unknown index="39" dependencies=""/>
       <Unknown index="40" dependencies=""/>
-      <Unknown index="59" dependencies=""/>
       <Unknown index="60" dependencies=""/>
       <Unknown index="61" dependencies=""/>
+      <Unknown index="62" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="32" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58"/>
-      <Unknown index="33" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58"/>
-      <Unknown index="34" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58"/>
-      <Unknown index="35" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58"/>
-      <Unknown index="36" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58"/>
-      <Unknown index="37" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58"/>
-      <Unknown index="38" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 50 51 52 53 54 55 56 57 58"/>
-      <Unknown index="39" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 50 51 52 53 54 55 56 57 58"/>
-      <Unknown index="40" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 50 51 52 53 54 55 56 57 58"/>
+      <Unknown index="32" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59"/>
+      <Unknown index="33" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59"/>
+      <Unknown index="34" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59"/>
+      <Unknown index="35" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59"/>
+      <Unknown index="36" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59"/>
+      <Unknown index="37" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59"/>
+      <Unknown index="38" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 50 51 52 53 54 55 56 57 58 59"/>
+      <Unknown index="39" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 50 51 52 53 54 55 56 57 58 59"/>
+      <Unknown index="40" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 50 51 52 53 54 55 56 57 58 59"/>
       <Unknown index="41" dependencies="2 3 4 5 6 7"/>
       <Unknown index="42" dependencies="2 3 4 5 6 7 8 9"/>
       <Unknown index="43" dependencies="2 3 4 5 6 7 8 9"/>
@@ -351,9 +355,9 @@
       <Unknown index="47" dependencies="2 3 4 5 6 7 8 9"/>
       <Unknown index="48" dependencies="2 3 4 5 6 7 8 9"/>
       <Unknown index="49" dependencies="2 3 4 5 6 7 8 9"/>
-      <Unknown index="59" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 50 51 52 53 54 55 56 57 58"/>
-      <Unknown index="60" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 50 51 52 53 54 55 56 57 58"/>
-      <Unknown index="61" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 50 51 52 53 54 55 56 57 58"/>
+      <Unknown index="60" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 50 51 52 53 54 55 56 57 58 59"/>
+      <Unknown index="61" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 50 51 52 53 54 55 56 57 58 59"/>
+      <Unknown index="62" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 50 51 52 53 54 55 56 57 58 59"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -201,8 +201,8 @@ def test_unknown_integer_value_reference(slave):
     expect_error(slave, "fmi2GetInteger", "unknown Integer value reference 99", slave.fmu.getInteger, [99])
 
 
-def test_no_string_or_boolean_variables(slave):
-    expect_error(slave, "fmi2GetBoolean", "unknown Boolean value reference 0", slave.fmu.getBoolean, [0])
+def test_unknown_boolean_value_reference(slave):
+    expect_error(slave, "fmi2GetBoolean", "unknown Boolean value reference 99", slave.fmu.getBoolean, [99])
 
 
 # ---- values out of range ----

@@ -5,7 +5,7 @@
 //!
 //! ```sh
 //! cargo run --release -p fmu-fluid --features export --example prescribed_motion -- \
-//!     MOTION.csv OUT.csv [--start 0] [--stop 1] [--interval 0.01] [--mesh 6,4,2] [--solver-step 0.01] [--modes 0] [--friction 0.5]
+//!     MOTION.csv OUT.csv [--start 0] [--stop 1] [--interval 0.01] [--mesh 6,4,2] [--solver-step 0.01] [--modes 0] [--friction 0.5] [--reuse-jacobian]
 //! ```
 //!
 //! MOTION.csv is a CSV of the FMI cross-check rules (fmpy's `write_csv`): a `time` column
@@ -156,6 +156,7 @@ struct Options {
     solver_step: f64,
     modes: usize,
     friction: f64,
+    reuse_jacobian: bool,
 }
 
 fn options() -> Result<Options, Box<dyn Error>> {
@@ -171,8 +172,13 @@ fn options() -> Result<Options, Box<dyn Error>> {
         solver_step: 0.01,
         modes: 0,
         friction: ContactParams::default().friction,
+        reuse_jacobian: false,
     };
     while let Some(a) = args.next() {
+        if a == "--reuse-jacobian" {
+            o.reuse_jacobian = true;
+            continue;
+        }
         let mut value = || args.next().ok_or(format!("{a} needs a value"));
         match a.as_str() {
             "--start" => o.start = value()?.parse()?,
@@ -227,6 +233,7 @@ fn main() -> Result<(), Box<dyn Error>> {
         params: LiquidParams::default(),
         contact: ContactParams { friction: o.friction, ..ContactParams::default() },
         step: o.solver_step,
+        reuse_jacobian: o.reuse_jacobian,
         modes: o.modes,
     };
     let clock = Instant::now();
@@ -250,6 +257,11 @@ fn main() -> Result<(), Box<dyn Error>> {
         row(&mut csv, t, &liquid.outputs()?);
     }
     std::fs::write(&o.out, csv).map_err(|e| format!("{}: {e}", o.out))?;
+    let s = liquid.integrator_stats();
+    eprintln!(
+        "prescribed_motion: {} sub-steps, {} rejected, {} Newton iterations, {} factorizations",
+        s.steps, s.rejections, s.newton_iterations, s.factorizations
+    );
     eprintln!(
         "prescribed_motion: {} s to {} s in {:.1} s of wall time, wrote {}",
         o.start,

@@ -14,7 +14,7 @@
 
 use std::sync::{Arc, Mutex};
 
-use dynamics::{Error, GeneralizedAlpha, NewtonParams, Params, State, StepMatrix, System};
+use dynamics::{Error, GeneralizedAlpha, NewtonParams, Params, State, Stats, StepMatrix, System};
 use nalgebra::DMatrix;
 
 use crate::liquid::{
@@ -39,6 +39,14 @@ const RAMP_INCREMENTS: usize = 30;
 /// of a box with exact walls would throw the whole liquid metres out of the tank.
 const CONTACT_SETTLE_SHIFT: f64 = 1e4;
 
+/// Iterations a kept Newton matrix may still need before it is refactored, with
+/// `reuse_jacobian`: a tangent and its LU cost about 40 residuals on the 48-element
+/// truck liquid, so a stale matrix that converges in 8 more iterations is cheaper
+/// (measured on the prescribed lane change: 586 factorizations and 4,336 iterations
+/// in 29 s against 732 and 3,429 in 38 s at the default 3; without reuse 1,093 and
+/// 2,454 in 48 s).
+const REUSED_REFACTOR: u32 = 8;
+
 /// How the ANCF liquid is built: the tank, the fill, the mesh and the solver.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct AncfSetup {
@@ -54,21 +62,30 @@ pub struct AncfSetup {
     pub contact: ContactParams,
     /// Nominal internal step \[s\].
     pub step: f64,
+    /// Keep the Newton matrix across communication points ([`REUSED_REFACTOR`]);
+    /// off, every window starts from a matrix that is a function of its start state
+    /// alone, so a restored state replays bit for bit.
+    pub reuse_jacobian: bool,
     /// Modes of the modal reduction ([`ModalLiquid`]); 0: the full liquid.
     pub modes: usize,
 }
 
 impl AncfSetup {
     /// The integrator parameters: generalized-alpha with ρ∞ = [`RHO_INF`], steps
-    /// halved on a Newton failure down to step/1024 (then fmi2Discard), and a fresh
-    /// Jacobian every sub-step so that restored states replay bit for bit.
+    /// halved on a Newton failure down to step/1024 (then fmi2Discard), and the Newton
+    /// matrix kept across sub-steps only with `reuse_jacobian`.
     fn integrator_params(&self) -> Result<Params, String> {
+        let newton = if self.reuse_jacobian {
+            NewtonParams { refactor_iterations: REUSED_REFACTOR, ..NewtonParams::default() }
+        } else {
+            NewtonParams::default()
+        };
         let p = Params {
             h: self.step,
             h_min: self.step / 1024.0,
             rho_inf: RHO_INF,
-            reuse_jacobian: false,
-            newton: NewtonParams::default(),
+            reuse_jacobian: self.reuse_jacobian,
+            newton,
             ..Params::default()
         };
         p.validate().map_err(|e| format!("solver.step = {}: {e}", self.step))?;
@@ -299,6 +316,13 @@ impl AncfLiquid {
         &self.params
     }
 
+    /// The integrator's counters (sub-steps, rejections, Newton iterations,
+    /// factorizations) since it was last built: at instantiation, or on the first
+    /// step after a state restore or [`AncfLiquid::set_state`].
+    pub fn integrator_stats(&self) -> Stats {
+        self.integrator.as_ref().map(GeneralizedAlpha::stats).unwrap_or_default()
+    }
+
     /// Puts the liquid at `state` under `motion`, after a solve outside
     /// [`AncfLiquid::advance`] moved it; [`AncfLiquid::outputs`] then shows it.
     pub fn set_state(&mut self, state: &State, motion: TankMotion) {
@@ -323,12 +347,15 @@ impl AncfLiquid {
         self.state.t = t;
         let h = t_end - t;
         let n = ((h / self.params.h) * (1.0 - 1e-12)).ceil().max(1.0) as usize;
+        // A kept matrix carries on into this window; without one (first window, or a
+        // clone or restore built no integrator yet) it starts from the window's.
+        let keep = self.setup.reuse_jacobian && self.integrator.is_some();
         let AncfLiquid { body, state, params, integrator, window_matrix, .. } = self;
         for k in 1..=n {
             let tau = if k == n { h } else { h * k as f64 / n as f64 };
             let target = if k == n { t_end } else { t + tau };
             let result = liquid_integrator(integrator, body, params).and_then(|i| {
-                if k == 1 {
+                if k == 1 && !keep {
                     let mut cache = window_matrix.lock().unwrap_or_else(|e| e.into_inner());
                     start_matrix(i, body, state, &mut cache, motion_at(0.0), target)?;
                 }

@@ -32,6 +32,7 @@ struct Ports {
     fidelity: u32,
     mesh_n: [u32; 3],
     solver_step: u32,
+    reuse_jacobian: u32,
     modes: u32,
     bulk_modulus: u32,
     viscosity: u32,
@@ -78,6 +79,7 @@ fn ports() -> &'static Ports {
             fidelity: t.integer_vr("fidelity"),
             mesh_n: std::array::from_fn(|i| t.integer_vr(&format!("mesh.n[{}]", i + 1))),
             solver_step: t.real_vr("solver.step"),
+            reuse_jacobian: t.boolean_vr("solver.reuse_jacobian"),
             modes: t.integer_vr("liquid.modes"),
             bulk_modulus: t.real_vr("liquid.bulk_modulus"),
             viscosity: t.real_vr("liquid.viscosity"),
@@ -152,7 +154,8 @@ fn ancf_setup(values: &Values, shape: &TankShape, fill: f64) -> Result<AncfSetup
     let modes = values.integer[p.modes as usize];
     let modes = usize::try_from(modes)
         .map_err(|_| ModelError::Invalid(format!("liquid.modes = {modes} must not be negative")))?;
-    Ok(AncfSetup { shape: *shape, fill, counts, params, contact, step, modes })
+    let reuse_jacobian = values.boolean[p.reuse_jacobian as usize];
+    Ok(AncfSetup { shape: *shape, fill, counts, params, contact, step, reuse_jacobian, modes })
 }
 
 impl Configuration {

@@ -180,6 +180,14 @@ impl VariableTable {
         }
     }
 
+    /// The value reference of a Boolean variable (panics as `real_vr`).
+    pub fn boolean_vr(&self, name: &str) -> u32 {
+        match self.by_name(name) {
+            Some(e) if e.var.base() == BaseType::Boolean => e.vr,
+            _ => panic!("no Boolean variable '{name}' in the table"),
+        }
+    }
+
     fn scalar_variable(&self, e: &Entry) -> ScalarVariable {
         let v = &e.var;
         let start = v.has_start();
