@@ -21,6 +21,8 @@
 //! - [`observe`]: volume, smallest det J, centre of mass, kinetic energy.
 //! - [`reaction`]: the wrench from the liquid's momentum balance and its mass
 //!   coupling with the tank, for a monolithic solve with the vehicle.
+//! - [`potential`]: linear potential-flow sloshing of a shaken rectangular tank, the
+//!   analytic reference of the forced box.
 //! - [`TankMesh`]: curved meshes of the liquid in a partly filled cylinder or
 //!   ellipsoidal-headed tank (the thesis truck and rail-car meshes).
 
@@ -37,6 +39,7 @@ pub mod modal;
 mod motion;
 pub mod observe;
 mod params;
+pub mod potential;
 pub mod pressure;
 pub mod reaction;
 mod statics;
