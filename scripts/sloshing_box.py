@@ -114,10 +114,25 @@ def linear_table(runs, summary):
               f"| {100 * com[0]:.1f} / {100 * com[1]:.1f} % | {float(row['cpu_s']):.1f} |")
 
 
-def plot_corner(path, runs):
+def pyplot():
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+    return plt
+
+
+def finish(fig, axes, title, path):
+    """Grid and legend on each of `axes`, the title, and the figure to `path`."""
+    for ax in axes:
+        ax.grid(alpha=0.3, which="both")
+        ax.legend(fontsize=8)
+    fig.suptitle(title)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+
+
+def plot_corner(path, runs):
+    plt = pyplot()
     fig, axes = plt.subplots(1, 2, figsize=(11, 4), sharey=False)
     for ax, kind, title in zip(axes, ["ancf", "ffr"], ["(a) ANCF", "(b) ANCF/FFR (Table 4.2)"]):
         for (k, mesh), r in runs.items():
@@ -127,17 +142,11 @@ def plot_corner(path, runs):
         ax.set_title(title)
         ax.set_xlabel("time [s]")
         ax.set_ylabel("corner node z [m] (tank frame; rest level 0)")
-        ax.grid(alpha=0.3)
-        ax.legend(fontsize=8)
-    fig.suptitle("Sloshing box, X = 0.1 sin(8t) m: vertical position of a top corner node")
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
+    finish(fig, axes, "Sloshing box, X = 0.1 sin(8t) m: vertical position of a top corner node", path)
 
 
 def plot_cpu(path, summary):
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    plt = pyplot()
     base = next(float(r["cpu_s"]) for r in summary if r["kind"] == "ffr" and r["elements"] == "27")
     fig, ax = plt.subplots(figsize=(6, 4))
     for kind, marker, label in [("ancf", "o", "ANCF"), ("ffr", "s", "ANCF/FFR")]:
@@ -146,17 +155,11 @@ def plot_cpu(path, summary):
                   marker=marker, label=label)
     ax.set_xlabel("elements N")
     ax.set_ylabel("CPU time / CPU time of 27 ANCF/FFR elements")
-    ax.grid(alpha=0.3, which="both")
-    ax.legend()
-    ax.set_title("Sloshing box, 4 s at 10 ms steps")
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
+    finish(fig, [ax], "Sloshing box, 4 s at 10 ms steps", path)
 
 
 def plot_linear(path, runs):
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    plt = pyplot()
     fig, axes = plt.subplots(1, 2, figsize=(11, 4))
     theory_drawn = False
     for (kind, mesh), r in runs.items():
@@ -172,11 +175,7 @@ def plot_linear(path, runs):
     axes[1].set_ylabel("centre of mass x shift [mm]")
     for ax in axes:
         ax.set_xlabel("time [s]")
-        ax.grid(alpha=0.3)
-        ax.legend(fontsize=8)
-    fig.suptitle("Sloshing box, X = 0.01 sin(8t) m, against linear potential theory")
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
+    finish(fig, axes, "Sloshing box, X = 0.01 sin(8t) m, against linear potential theory", path)
 
 
 def main():
