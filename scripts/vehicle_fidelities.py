@@ -1,11 +1,12 @@
 #!/usr/bin/env python3
 """The thesis's Table 4.3 analogue (issue 6): the truck's lane change (Sec. 2.9.2, 4.6.2)
 coupled by the master to fluid.fmu as the rigid liquid, the modal liquid (80 modes) and
-the full ANCF liquid (48 elements), run one after the other on this machine. Prints the
-wall time of each and its ratio to the rigid run's, and the largest difference of the
-tire normal and lateral forces and of the liquid's lateral centre of mass against the
-ANCF run (largest and RMS, the worst tire of each kind), each relative to the ANCF run's
-largest excursion from its start value.
+the full ANCF liquid (48 elements), and the same ANCF scene run monolithically (the truck
+and the liquid as one system: the reference), one after the other on this machine.
+Prints the wall time of each and its ratio to the rigid run's, and the largest
+difference of the tire normal and lateral forces and of the liquid's lateral centre of
+mass against the monolithic run (largest and RMS, the worst tire of each kind), each
+relative to the reference's largest excursion from its start value.
 
     scripts/build-fmus && python3 scripts/vehicle_fidelities.py
 
@@ -22,18 +23,24 @@ import numpy as np
 from fmpy.util import read_csv
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
-SCENES = [  # (label, scene, output CSV)
-    ("rigid liquid", "scenes/truck_lane_change_rigid_fluid.toml", "out/truck_lane_change_rigid_fluid.csv"),
-    ("modal liquid, 80 modes", "scenes/truck_lane_change_modal.toml", "out/truck_lane_change_modal.csv"),
-    ("ANCF liquid, 48 elements", "scenes/truck_lane_change_ancf.toml", "out/truck_lane_change_ancf.csv"),
+SCENES = [  # (label, scene, output CSV, extra master arguments); the last is the reference
+    ("rigid liquid", "scenes/truck_lane_change_rigid_fluid.toml",
+     "out/truck_lane_change_rigid_fluid.csv", []),
+    ("modal liquid, 80 modes", "scenes/truck_lane_change_modal.toml",
+     "out/truck_lane_change_modal.csv", []),
+    ("ANCF liquid, 48 elements", "scenes/truck_lane_change_ancf.toml",
+     "out/truck_lane_change_ancf.csv", []),
+    ("ANCF liquid, monolithic", "scenes/truck_lane_change_ancf.toml",
+     "out/truck_lane_change_ancf_monolithic.csv",
+     ["--monolithic", "--csv", "out/truck_lane_change_ancf_monolithic.csv"]),
 ]
 TIRES = ["vehicle.tire.normal[1]", "vehicle.tire.normal[2]", "vehicle.tire.normal[3]",
          "vehicle.tire.normal[6]", "vehicle.tire.lateral[1]", "vehicle.tire.lateral[3]"]
 
 
-def run(master, scene):
+def run(master, scene, extra):
     clock = time.perf_counter()
-    subprocess.run([str(master), "run", str(ROOT / scene)], check=True, cwd=ROOT,
+    subprocess.run([str(master), "run", "-q", *extra, str(ROOT / scene)], check=True, cwd=ROOT,
                    stdout=subprocess.DEVNULL)
     return time.perf_counter() - clock
 
@@ -58,15 +65,15 @@ def main():
     if not pathlib.Path(args.master).exists():
         subprocess.run(["cargo", "build", "--release", "-p", "master"], check=True, cwd=ROOT)
     walls = []
-    for label, scene, _ in SCENES:
-        walls.append(run(args.master, scene))
+    for label, scene, _, extra in SCENES:
+        walls.append(run(args.master, scene, extra))
         print(f"{label}: {walls[-1]:.1f} s", flush=True)
-    results = [read_csv(str(ROOT / csv)) for _, _, csv in SCENES]
+    results = [read_csv(str(ROOT / csv)) for _, _, csv, _ in SCENES]
     reference = results[-1]
     lines = ["| liquid | wall time [s] | / rigid | tire normal force error, max / RMS | tire "
              "lateral force error, max / RMS | liquid centre of mass y error, max / RMS |",
              "|---|---|---|---|---|---|"]
-    for (label, _, _), result, wall in zip(SCENES, results, walls):
+    for (label, *_), result, wall in zip(SCENES, results, walls):
         normal = cell([relative_error(result, reference, n) for n in TIRES[:4]])
         lateral = cell([relative_error(result, reference, n) for n in TIRES[4:]])
         com = ("—" if "fluid.liquid.com[2]" not in result.dtype.names
