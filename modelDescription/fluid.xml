@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="tankslosh.fluid" guid="{428e934c-0849-cfdd-7cf5-96f31012b288}" description="Liquid cargo in a vehicle tank: takes the tank&apos;s motion, returns the wrench of the liquid on the tank" author="tankslosh" version="0.1.0" generationTool="tankslosh fmi2 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="tankslosh.fluid" guid="{9d5d8ac4-dcab-ae32-31d2-88ae1f88782d}" description="Liquid cargo in a vehicle tank: takes the tank&apos;s motion, returns the wrench of the liquid on the tank" author="tankslosh" version="0.1.0" generationTool="tankslosh fmi2 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="fluid" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="2" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -320,6 +320,22 @@
     <ScalarVariable name="liquid.kinetic_energy" valueReference="54" description="Kinetic energy of the liquid relative to the tank frame (0 for rigid)" causality="output" variability="continuous" initial="calculated">
       <Real unit="J"/>
     </ScalarVariable>
+    <!-- 63 -->
+    <ScalarVariable name="solver.steps" valueReference="6" description="ancf: internal sub-steps taken" causality="output" variability="discrete" initial="calculated">
+      <Integer min="0"/>
+    </ScalarVariable>
+    <!-- 64 -->
+    <ScalarVariable name="solver.rejections" valueReference="7" description="ancf: internal sub-steps rejected and retried at half the size" causality="output" variability="discrete" initial="calculated">
+      <Integer min="0"/>
+    </ScalarVariable>
+    <!-- 65 -->
+    <ScalarVariable name="solver.newton_iterations" valueReference="8" description="ancf: Newton iterations" causality="output" variability="discrete" initial="calculated">
+      <Integer min="0"/>
+    </ScalarVariable>
+    <!-- 66 -->
+    <ScalarVariable name="solver.factorizations" valueReference="9" description="ancf: Jacobian evaluations and sparse LU factorizations" causality="output" variability="discrete" initial="calculated">
+      <Integer min="0"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -335,6 +351,10 @@
       <Unknown index="60" dependencies=""/>
       <Unknown index="61" dependencies=""/>
       <Unknown index="62" dependencies=""/>
+      <Unknown index="63" dependencies=""/>
+      <Unknown index="64" dependencies=""/>
+      <Unknown index="65" dependencies=""/>
+      <Unknown index="66" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="32" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59"/>
@@ -358,6 +378,10 @@
       <Unknown index="60" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 50 51 52 53 54 55 56 57 58 59"/>
       <Unknown index="61" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 50 51 52 53 54 55 56 57 58 59"/>
       <Unknown index="62" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 50 51 52 53 54 55 56 57 58 59"/>
+      <Unknown index="63" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 50 51 52 53 54 55 56 57 58 59"/>
+      <Unknown index="64" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 50 51 52 53 54 55 56 57 58 59"/>
+      <Unknown index="65" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 50 51 52 53 54 55 56 57 58 59"/>
+      <Unknown index="66" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 50 51 52 53 54 55 56 57 58 59"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -124,18 +124,23 @@ def test_model_structure_agrees_with_the_jacobian(probe, md):
     wrench component is declared on all 13 motion inputs, which the sloshing fidelities
     (whose liquid state every input drives) need, while the rigid one has 15 exact zeros
     (F_i does not see a_j for j != i nor dw_i, T_i does not see a_i)."""
-    outputs = [u.variable.name for u in md.outputs]
+    reals = [u for u in md.outputs if u.variable.type == "Real"]
+    outputs = [u.variable.name for u in reals]
     assert outputs == WRENCH + COM + ["liquid.volume_error", "liquid.min_det_j", "liquid.kinetic_energy"]
+    counts = [u for u in md.outputs if u.variable.type == "Integer"]
+    assert [u.variable.name for u in counts] == [
+        "solver.steps", "solver.rejections", "solver.newton_iterations", "solver.factorizations"]
+    assert all(u.dependencies == [] for u in counts)  # the solver's effort, no feedthrough
     J = probe.jacobian(outputs, INPUTS)
     nonzero = J != 0
-    for i, u in enumerate(md.outputs):
+    for i, u in enumerate(reals):
         declared = {d.name for d in u.dependencies}
         used = {INPUTS[j] for j in np.flatnonzero(nonzero[i])}
         assert used <= declared, f"{u.variable.name} depends on undeclared {used - declared}"
-    wrench_declared = {d.name for u in md.outputs[:6] for d in u.dependencies}
+    wrench_declared = {d.name for u in reals[:6] for d in u.dependencies}
     wrench_used = {INPUTS[j] for j in np.flatnonzero(nonzero[:6].any(axis=0))}
     assert wrench_declared == wrench_used == set(MOTION)
-    assert all(u.dependencies == [] for u in md.outputs[6:])  # the frozen com
+    assert all(u.dependencies == [] for u in reals[6:])  # the frozen com
     assert np.count_nonzero(~nonzero[:6, [INPUTS.index(n) for n in MOTION]]) == 12
 
 

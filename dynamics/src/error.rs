@@ -88,7 +88,8 @@ impl Report {
     }
 }
 
-/// Cumulative counters of an integrator (never reset by the integrator itself).
+/// Cumulative counters of an integrator (never reset by the integrator itself); two
+/// integrators' counts add up (`+`).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct Stats {
     /// Accepted sub-steps.
@@ -101,4 +102,18 @@ pub struct Stats {
     pub factorizations: u64,
     /// Residual evaluations by Newton (finite differences not counted).
     pub residual_evaluations: u64,
+}
+
+impl std::ops::Add for Stats {
+    type Output = Stats;
+
+    fn add(self, o: Stats) -> Stats {
+        Stats {
+            steps: self.steps + o.steps,
+            rejections: self.rejections + o.rejections,
+            newton_iterations: self.newton_iterations + o.newton_iterations,
+            factorizations: self.factorizations + o.factorizations,
+            residual_evaluations: self.residual_evaluations + o.residual_evaluations,
+        }
+    }
 }

@@ -140,6 +140,9 @@ pub struct AncfLiquid {
     /// clone taken before the window for each re-evaluation, and the matrix is a
     /// function of its key, so whichever clone made it may use it.
     window_matrix: WindowMatrix,
+    /// The counts of the integrators before the current one (each clone, restore
+    /// or [`AncfLiquid::set_state`] builds a new one).
+    earlier: Stats,
 }
 
 type WindowMatrix = Arc<Mutex<Option<(WindowKey, StepMatrix)>>>;
@@ -174,6 +177,7 @@ impl Clone for AncfLiquid {
             state: self.state.clone(),
             integrator: None,
             window_matrix: Arc::clone(&self.window_matrix),
+            earlier: self.integrator_stats(),
         }
     }
 }
@@ -249,7 +253,8 @@ impl AncfLiquid {
             .map_err(|e| format!("ancf: initialization of the integrator failed: {e}"))?;
         let integrator = Some(integrator);
         let window_matrix = WindowMatrix::default();
-        let liquid = AncfLiquid { setup, params, body, state, integrator, window_matrix };
+        let earlier = Stats::default();
+        let liquid = AncfLiquid { setup, params, body, state, integrator, window_matrix, earlier };
         Ok(liquid)
     }
 
@@ -265,12 +270,14 @@ impl AncfLiquid {
         }
         let m = setup.integrated_count(n);
         let mut state = State::new(0.0, &vec![0.0; m], &vec![0.0; m], 0);
+        let (counts, saved) = saved.split_at(STATS_LEN);
         let (state_part, basis_part) = saved.split_at(state.serialized_len());
         state.read_from(state_part).map_err(|e| format!("ancf state: {e}"))?;
         let basis = (setup.modes > 0).then(|| Arc::new(read_basis(basis_part, n, m)));
         let body = LiquidSystem::new(full, basis).map_err(|e| format!("ancf modes: {e}"))?;
         let window_matrix = WindowMatrix::default();
-        Ok(AncfLiquid { setup, params, body, state, integrator: None, window_matrix })
+        let earlier = read_stats(counts);
+        Ok(AncfLiquid { setup, params, body, state, integrator: None, window_matrix, earlier })
     }
 
     /// Length of [`AncfLiquid::saved_state`] for `setup`: the integrator state, and
@@ -280,9 +287,10 @@ impl AncfLiquid {
         Ok(saved_len_of(setup, setup.body()?.n_q()))
     }
 
-    /// The integrator state and the modal basis, serialized.
+    /// The integrator's counts, its state and the modal basis, serialized.
     pub fn saved_state(&self) -> Vec<f64> {
-        let mut saved = self.state.to_vec();
+        let mut saved = write_stats(&self.integrator_stats());
+        saved.extend(self.state.to_vec());
         if let Some(b) = self.body.basis() {
             saved.extend_from_slice(&b.rest);
             saved.extend_from_slice(b.shapes.as_slice());
@@ -317,15 +325,16 @@ impl AncfLiquid {
     }
 
     /// The integrator's counters (sub-steps, rejections, Newton iterations,
-    /// factorizations) since it was last built: at instantiation, or on the first
-    /// step after a state restore or [`AncfLiquid::set_state`].
+    /// factorizations) since initialization, carried by clones and saved states: a
+    /// restored state counts on from what it had.
     pub fn integrator_stats(&self) -> Stats {
-        self.integrator.as_ref().map(GeneralizedAlpha::stats).unwrap_or_default()
+        self.earlier + self.integrator.as_ref().map(GeneralizedAlpha::stats).unwrap_or_default()
     }
 
     /// Puts the liquid at `state` under `motion`, after a solve outside
     /// [`AncfLiquid::advance`] moved it; [`AncfLiquid::outputs`] then shows it.
     pub fn set_state(&mut self, state: &State, motion: TankMotion) {
+        self.earlier = self.integrator_stats();
         self.state.clone_from(state);
         self.body.set_motion(motion);
         self.integrator = None;
@@ -449,7 +458,28 @@ fn saved_len_of(setup: &AncfSetup, n: usize) -> usize {
     let m = setup.integrated_count(n);
     let state = State::new(0.0, &vec![0.0; m], &vec![0.0; m], 0).serialized_len();
     let basis = if setup.modes == 0 { 0 } else { n + n * m + m };
-    state + basis
+    STATS_LEN + state + basis
+}
+
+/// Counters of [`Stats`] in a saved state.
+const STATS_LEN: usize = 5;
+
+/// The counters as f64 (exact below 2^53).
+fn write_stats(s: &Stats) -> Vec<f64> {
+    [s.steps, s.rejections, s.newton_iterations, s.factorizations, s.residual_evaluations]
+        .map(|c| c as f64)
+        .to_vec()
+}
+
+fn read_stats(values: &[f64]) -> Stats {
+    let c = |i: usize| values[i] as u64;
+    Stats {
+        steps: c(0),
+        rejections: c(1),
+        newton_iterations: c(2),
+        factorizations: c(3),
+        residual_evaluations: c(4),
+    }
 }
 
 /// The modal basis of `n` coordinates and `m` modes from its serialized values.

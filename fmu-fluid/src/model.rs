@@ -41,6 +41,8 @@ struct Ports {
     volume_error: u32,
     min_det_j: u32,
     kinetic_energy: u32,
+    /// solver.steps, .rejections, .newton_iterations, .factorizations.
+    solver_counts: [u32; 4],
     shape: u32,
     radius: u32,
     length: u32,
@@ -88,6 +90,8 @@ fn ports() -> &'static Ports {
             volume_error: t.real_vr("liquid.volume_error"),
             min_det_j: t.real_vr("liquid.min_det_j"),
             kinetic_energy: t.real_vr("liquid.kinetic_energy"),
+            solver_counts: ["steps", "rejections", "newton_iterations", "factorizations"]
+                .map(|c| t.integer_vr(&format!("solver.{c}"))),
             shape: t.integer_vr("tank.shape"),
             radius: t.real_vr("tank.radius"),
             length: t.real_vr("tank.length"),
@@ -291,6 +295,12 @@ impl FluidModel {
         values.real[p.volume_error as usize] = o.observation.volume_error;
         values.real[p.min_det_j as usize] = o.observation.min_det;
         values.real[p.kinetic_energy as usize] = o.observation.kinetic_energy;
+        let s = liquid.integrator_stats();
+        let counts = [s.steps, s.rejections, s.newton_iterations, s.factorizations];
+        for (&vr, count) in p.solver_counts.iter().zip(counts) {
+            // An FMI Integer is 32 bits: a count beyond it stays at the largest.
+            values.integer[vr as usize] = i32::try_from(count).unwrap_or(i32::MAX);
+        }
         Self::write_calculated(self.config()?, values);
         Ok(())
     }

@@ -244,6 +244,28 @@ fn observables() -> Vec<Var> {
     ]
 }
 
+/// The ancf integrator's effort since initialization (0 for rigid), counted on by a
+/// restored FMU state from what it had; a communication step that failed is not
+/// counted (the FMU rolls it back).
+fn solver_statistics() -> Vec<Var> {
+    [
+        ("solver.steps", "ancf: internal sub-steps taken"),
+        ("solver.rejections", "ancf: internal sub-steps rejected and retried at half the size"),
+        ("solver.newton_iterations", "ancf: Newton iterations"),
+        ("solver.factorizations", "ancf: Jacobian evaluations and sparse LU factorizations"),
+    ]
+    .into_iter()
+    .map(|(name, description)| Var {
+        name,
+        description,
+        causality: Causality::Output,
+        variability: Variability::Discrete,
+        ty: VarType::Integer { start: 0, min: Some(0), max: None },
+        depends: Depends::Nothing,
+    })
+    .collect()
+}
+
 fn calculated_parameters() -> Vec<Var> {
     let geometry = || Depends::On(geometry_parameters());
     let shape_only = Depends::On(geometry_parameters()[..6].to_vec());
@@ -265,8 +287,16 @@ fn calculated_parameters() -> Vec<Var> {
 
 fn variables() -> Vec<Var> {
     // The ancf rows come last so that the value references of the earlier rows stay.
-    [parameters(), inputs(), outputs(), calculated_parameters(), ancf_parameters(), observables()]
-        .concat()
+    [
+        parameters(),
+        inputs(),
+        outputs(),
+        calculated_parameters(),
+        ancf_parameters(),
+        observables(),
+        solver_statistics(),
+    ]
+    .concat()
 }
 
 /// The model description data of fluid.fmu.

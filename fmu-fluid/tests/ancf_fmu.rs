@@ -177,6 +177,46 @@ fn replays_bit_for_bit(mut i: Instance<FluidModel>) {
     i.free_state(restored).unwrap();
 }
 
+/// The solver.* outputs count the integrator's work, and a restored state counts on
+/// from the counts it was taken with: the replay ends with the first run's counts.
+#[test]
+fn solver_counts_grow_with_the_steps_and_restore_with_the_state() {
+    let names =
+        ["solver.steps", "solver.rejections", "solver.newton_iterations", "solver.factorizations"];
+    let vrs = names.map(integer);
+    let counts = |i: &mut Instance<FluidModel>| {
+        let mut c = [0i32; 4];
+        i.get_integer(&vrs, &mut c).unwrap();
+        c
+    };
+    let mut rigid = initialized(FIDELITY_RIGID, LATERAL_MESH);
+    rigid.do_step(0.0, 0.02).unwrap();
+    assert_eq!(counts(&mut rigid), [0; 4]);
+    let mut i = initialized(FIDELITY_ANCF, LATERAL_MESH);
+    i.set_real(&[real("tank.a[2]")], &[0.3 * G]).unwrap();
+    let h = 0.02;
+    let run = |i: &mut Instance<FluidModel>, from: usize| {
+        for n in from..from + 5 {
+            i.do_step(n as f64 * h, h).unwrap();
+        }
+    };
+    run(&mut i, 0);
+    let taken = counts(&mut i);
+    let snapshot = i.get_state().unwrap();
+    // Five 20 ms windows of 10 ms sub-steps, each at least one Newton iteration and
+    // the first of every window a fresh matrix.
+    let [steps, _, iterations, factorizations] = taken;
+    assert!(steps >= 10 && iterations >= steps && factorizations >= 5, "{taken:?}");
+    run(&mut i, 5);
+    let first = counts(&mut i);
+    assert!(first[0] >= taken[0] + 10, "{first:?} after {taken:?}");
+    i.set_state(snapshot).unwrap();
+    assert_eq!(counts(&mut i), taken, "the restored counts");
+    run(&mut i, 5);
+    assert_eq!(counts(&mut i), first, "the replay's counts");
+    i.free_state(snapshot).unwrap();
+}
+
 /// The truck tank at its defaults (cylinder R 0.83 m, L 5.05 m, half full) with the
 /// thesis mesh: the contact-held liquid settles to the rigid liquid's weight (to the
 /// mesh volume's 6.6e-5) and stays there over 0.1 s of steps at rest.
