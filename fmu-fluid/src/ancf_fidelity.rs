@@ -7,10 +7,13 @@
 //! What the FMU keeps of it: the [`LiquidBody`] (mesh, walls, parameters and scratch,
 //! rebuilt from the parameters after a state restore), the integrator [`State`] (the
 //! whole dynamic state, serialized into FMU states) and the integrator itself, built
-//! lazily. A [`GeneralizedAlpha`] holds LU factors and is not `Clone`; with
-//! `reuse_jacobian = false` every sub-step starts from a fresh Jacobian, so a freshly
+//! lazily. A [`GeneralizedAlpha`] holds LU factors and is not `Clone`; by default
+//! every window starts from a Newton matrix that is a function of its start state
+//! (and shared between re-evaluations of the window: `start_matrix`), so a freshly
 //! built integrator continues a restored state bit for bit (the pattern of
-//! fmu-vehicle/src/solver.rs). A clone therefore carries no integrator.
+//! fmu-vehicle/src/solver.rs). A clone therefore carries no integrator, only its
+//! counts. With [`AncfSetup::reuse_jacobian`] the matrix is kept across windows
+//! instead: faster, and a restored state then replays to the Newton tolerance.
 
 use std::sync::{Arc, Mutex};
 
@@ -62,11 +65,11 @@ pub struct AncfSetup {
     pub contact: ContactParams,
     /// Nominal internal step \[s\].
     pub step: f64,
-    /// Keep the Newton matrix across communication points ([`REUSED_REFACTOR`]);
+    /// Keep the Newton matrix across communication points (`REUSED_REFACTOR`);
     /// off, every window starts from a matrix that is a function of its start state
     /// alone, so a restored state replays bit for bit.
     pub reuse_jacobian: bool,
-    /// Modes of the modal reduction ([`ModalLiquid`]); 0: the full liquid.
+    /// Modes of the modal reduction ([`crate::liquid::ModalLiquid`]); 0: the full liquid.
     pub modes: usize,
 }
 
