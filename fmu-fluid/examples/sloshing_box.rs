@@ -137,17 +137,11 @@ impl Run {
         )
     }
 
-    /// One line for the terminal.
+    /// One line for the terminal (summary.csv has the rest).
     fn report(&self) -> String {
+        let (kind, mesh, cpu, peak) = (self.kind.name(), self.mesh(), self.cpu, self.peak);
         format!(
-            "{:>4} {} ({:>4} elements): {:>5} coordinates ({} free), {:.1} s CPU, corner rise {:.4} m, det J ≥ {:.4}",
-            self.kind.name(),
-            self.mesh(),
-            self.elements(),
-            self.coordinates,
-            self.free,
-            self.cpu,
-            self.peak,
+            "{kind} {mesh}: {cpu:.1} s CPU, corner rise {peak:.4} m, det J ≥ {:.4}",
             self.min_det
         )
     }
