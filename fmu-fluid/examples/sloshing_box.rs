@@ -6,7 +6,7 @@
 //! ```sh
 //! cargo run --release -p fmu-fluid --example sloshing_box -- OUT_DIR \
 //!     [--duration 4] [--step 0.01] [--amplitude 0.1] [--omega 8] \
-//!     [--ancf 1,2,3,4] [--ffr 3,4,5,6,8] [--conditions translations|exact]
+//!     [--ancf 1,2,3,4] [--ffr 3,4,5,6,8] [--conditions translations|exact] [--rotation-penalty 0]
 //! ```
 //!
 //! The forcing f(t) = 0.1 sin(8t) of the thesis is read as the box's displacement
@@ -54,6 +54,8 @@ struct Study {
     ancf: Vec<[usize; 3]>,
     ffr: Vec<[usize; 3]>,
     conditions: WallConditions,
+    /// [`LiquidParams::rotation_penalty`] \[Pa\].
+    rotation_penalty: f64,
 }
 
 impl Study {
@@ -170,9 +172,14 @@ fn main() -> Result<(), Box<dyn Error>> {
 
 /// The liquid of an n × n × n mesh of `kind`, in a box 1 m long and wide with room
 /// above the cube.
-fn body(kind: Kind, counts: [usize; 3]) -> Result<(LiquidBody, BoxMesh), Box<dyn Error>> {
+fn body(
+    study: &Study,
+    kind: Kind,
+    counts: [usize; 3],
+) -> Result<(LiquidBody, BoxMesh), Box<dyn Error>> {
     let block = BoxMesh::in_box_tank(SIDE, SIDE, 2.0 * SIDE, SIDE, counts);
-    let params = LiquidParams::default();
+    let params =
+        LiquidParams { rotation_penalty: study.rotation_penalty, ..LiquidParams::default() };
     let body = match kind {
         Kind::Ancf => LiquidBody::box_tank(&block, params)?,
         Kind::Ffr(conditions) => LiquidBody::box_tank_ffr(&block, params, conditions)?,
@@ -189,7 +196,7 @@ fn motion(theory: &ForcedBox, t: f64) -> TankMotion {
 /// Settles the mesh hydrostatically, then shakes it for the duration; the CPU time
 /// counts the shaking only (the settle is the same for every maneuver).
 fn run(study: &Study, kind: Kind, counts: [usize; 3]) -> Result<Run, Box<dyn Error>> {
-    let (mut body, block) = body(kind, counts)?;
+    let (mut body, block) = body(study, kind, counts)?;
     let theory = study.forcing();
     // The top corner on the edge x = y = min: on two walls, it moves only vertically.
     let corner = block.node(0, 0, counts[2]) * NODE_DOFS + 2;
@@ -256,6 +263,7 @@ fn parse(args: Vec<String>) -> Result<Study, Box<dyn Error>> {
         ancf: [1, 2, 3, 4].map(|n| [n; 3]).to_vec(),
         ffr: [3, 4, 5, 6, 8].map(|n| [n; 3]).to_vec(),
         conditions: WallConditions::Translations,
+        rotation_penalty: 0.0,
     };
     while let Some(flag) = it.next() {
         let value = it.next().ok_or(format!("{flag} needs a value; {usage}"))?;
@@ -271,6 +279,7 @@ fn parse(args: Vec<String>) -> Result<Study, Box<dyn Error>> {
             "--step" => study.step = number(&value)?,
             "--amplitude" => study.amplitude = number(&value)?,
             "--omega" => study.omega = number(&value)?,
+            "--rotation-penalty" => study.rotation_penalty = number(&value)?,
             "--ancf" => study.ancf = list(&value)?,
             "--ffr" => study.ffr = list(&value)?,
             "--conditions" => {

@@ -32,12 +32,16 @@ fn forcing() -> ForcedBox {
 /// Largest and RMS error of the centre of mass's x shift against the theory, over
 /// the theory's largest shift.
 fn centre_of_mass_error(nx: usize, nz: usize) -> (f64, f64) {
+    centre_of_mass_error_with(nx, nz, LiquidParams::default())
+}
+
+fn centre_of_mass_error_with(nx: usize, nz: usize, params: LiquidParams) -> (f64, f64) {
     let theory = forcing();
     let setup = AncfSetup {
         shape: TankShape::Box { length: 1.0, width: 1.0, height: 2.0 },
         fill: 0.5,
         counts: [nx, 1, nz],
-        params: LiquidParams::default(),
+        params,
         contact: ContactParams::default(),
         step: STEP,
         reuse_jacobian: false,
@@ -80,4 +84,14 @@ fn centre_of_mass_of_the_shaken_box_converges_to_linear_theory() {
     assert!(fine.0 < 0.053 && fine.1 < 0.022, "8×1×8: {fine:?}");
     // Halving the element size cuts the error by more than 4 (second order or better).
     assert!(coarse.1 > 4.0 * fine.1, "coarse {coarse:?}, fine {fine:?}");
+}
+
+/// The irrotationality penalty (a study, `liquid::rotation`) at 1e3 Pa lifts the deep
+/// box's circulation modes out of the first mode's way. Measured: 4×1×4 then 8.2 %
+/// largest and 3.1 % RMS, against 28 % and 11 % without.
+#[test]
+fn an_irrotationality_penalty_cuts_the_coarse_mesh_error() {
+    let params = LiquidParams { rotation_penalty: 1e3, ..LiquidParams::default() };
+    let (largest, rms) = centre_of_mass_error_with(4, 4, params);
+    assert!(largest < 0.083 && rms < 0.031, "{largest} / {rms}");
 }

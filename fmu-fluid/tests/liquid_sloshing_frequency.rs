@@ -254,3 +254,22 @@ fn ffr_refinement_table() {
         }
     }
 }
+
+/// The irrotationality penalty (`liquid::rotation`, a study) in the deep box (depth
+/// 1 m, 4×1×4), where the circulation modes split the first mode without it
+/// (docs/validation.md). Measured at 1e3 Pa: no near-zero mode left (the lowest ω² is
+/// +0.34 ω_th²), the first mode +0.61 % with 0.249 of the mass (theory 0.257).
+#[test]
+fn an_irrotationality_penalty_lifts_the_circulation_modes_of_the_deep_box() {
+    let (depth, counts) = (1.0, [4, 1, 4]);
+    let plain = spectrum(depth, counts, LiquidParams::default());
+    let p = LiquidParams { rotation_penalty: 1e3, ..LiquidParams::default() };
+    let lifted = spectrum(depth, counts, p);
+    eprintln!("without: {plain:?}\nwith 1e3 Pa: {lifted:?}");
+    assert!(plain.near_zero > 0 && lifted.near_zero == 0, "{plain:?} {lifted:?}");
+    assert!(lifted.lowest > 0.3, "{lifted:?}");
+    let error = lifted.omega / theory(depth) - 1.0;
+    assert!(error.abs() < 0.007, "first mode {error:e}");
+    let mass = lifted.mass_fraction / theory_mass_fraction(depth) - 1.0;
+    assert!(mass.abs() < 0.04, "effective mass {mass:e}");
+}

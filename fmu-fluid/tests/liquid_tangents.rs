@@ -81,6 +81,16 @@ fn penalty_velocity_damping_and_stiffness_match_differences() {
     assert!(d < TOL && k < TOL, "{d:e} {k:e}");
 }
 
+/// The irrotationality penalty's K is its constant matrix k_r R.
+#[test]
+fn rotation_penalty_stiffness_matches_differences() {
+    let params = LiquidParams { rotation_penalty: 1e4, ..only(0.0, 0.0, 0.0) };
+    let mut p = perturbed(params, weightless());
+    let err = block_error(&mut p, Block::Stiffness);
+    eprintln!("rotation penalty: K error {err:.1e}");
+    assert!(err < TOL, "{err:e}");
+}
+
 /// The viscous damping is exact; the viscous stiffness is the one block neglected.
 /// Measured against the penalty prestress stiffness of the same state, it is tiny.
 #[test]

@@ -32,6 +32,7 @@ use super::mesh::{BoxMesh, Mesh, NODE_DOFS};
 use super::motion::TankMotion;
 use super::params::LiquidParams;
 use super::pressure::PressureSpace;
+use super::rotation::RotationPenalty;
 use super::walls::{Dofs, FIXED};
 use super::wrench::{generalized_wrench, LiquidWrench, Wrench};
 use crate::ancf::{ElementCoordinates, ElementQuadrature, COORDINATE_COUNT};
@@ -71,6 +72,7 @@ pub struct LiquidBody {
     motion: TankMotion,
     mass: GlobalMass,
     passes: Vec<Pass>,
+    rotation: Option<RotationPenalty>,
     element_free: Vec<[usize; COORDINATE_COUNT]>,
     contact: Option<Contact>,
     /// ANCF/FFR coordinates (a study, not a fidelity yet): the integrator's q are the basis's,
@@ -187,6 +189,7 @@ impl LiquidBody {
             b.set_mass(mass.scalar());
         }
         let passes = Self::passes(&mesh, &params)?;
+        let rotation = RotationPenalty::new(&mesh, &passes[0].quadratures, params.rotation_penalty);
         let max_points =
             passes.iter().flat_map(|p| &p.quadratures).map(|q| q.points().len()).max().unwrap_or(1);
         let element_free = (0..mesh.element_count())
@@ -213,6 +216,7 @@ impl LiquidBody {
             motion: TankMotion::default(),
             mass,
             passes,
+            rotation,
             element_free,
             contact,
             ffr,
@@ -427,6 +431,9 @@ impl LiquidBody {
                         det,
                     })?;
             }
+            if let Some(r) = &self.rotation {
+                r.add_force(el, self.mesh.class_of(el), &w.el_e, &mut w.el_q);
+            }
             if let Some(c) = &self.contact {
                 w.contact_wrench += c.add_element_force(el, &w.el_e, &w.el_v, &mut w.el_q);
             }
@@ -490,6 +497,9 @@ impl LiquidBody {
             let quad = &pass.quadratures[self.mesh.class_of(el)];
             element_tangent(&pass.coefficients, quad, &w.el_e, &w.el_v, &mut w.tangent)
                 .map_err(|(point, det)| LiquidError::InvertedElement { element: el, point, det })?;
+        }
+        if let Some(r) = &self.rotation {
+            r.add_stiffness(self.mesh.class_of(el), &mut w.tangent.stiffness);
         }
         if let Some(c) = &self.contact {
             let t = &mut w.tangent;

@@ -21,6 +21,7 @@
 //! - [`observe`]: volume, smallest det J, centre of mass, kinetic energy.
 //! - [`reaction`]: the wrench from the liquid's momentum balance and its mass
 //!   coupling with the tank, for a monolithic solve with the vehicle.
+//! - [`rotation`]: an irrotationality penalty on skew F, a study (off by default).
 //! - [`potential`]: linear potential-flow sloshing of a shaken rectangular tank, the
 //!   analytic reference of the forced box.
 //! - [`TankMesh`]: curved meshes of the liquid in a partly filled cylinder or
@@ -42,6 +43,7 @@ mod params;
 pub mod potential;
 pub mod pressure;
 pub mod reaction;
+pub mod rotation;
 mod statics;
 mod system;
 mod tank_mesh;

@@ -53,6 +53,9 @@ pub struct LiquidParams {
     /// the penalty's points besides (a selective penalty), which stiffens the volume
     /// changes the projection does not see. Default 0.
     pub stabilization_penalty: f64,
+    /// Irrotationality penalty k_r \[Pa\] of ½ k_r ∫ |skew F|² dV0
+    /// ([`super::rotation`]), a study. Default 0.
+    pub rotation_penalty: f64,
 }
 
 impl Default for LiquidParams {
@@ -67,6 +70,7 @@ impl Default for LiquidParams {
             viscous_order: 4,
             pressure: PressureSpace::Pointwise,
             stabilization_penalty: 0.0,
+            rotation_penalty: 0.0,
         }
     }
 }
@@ -84,6 +88,7 @@ impl LiquidParams {
                 finite_nonneg(self.stabilization_penalty),
                 "stabilization_penalty must be non-negative",
             ),
+            (finite_nonneg(self.rotation_penalty), "rotation_penalty must be non-negative"),
             (self.mass_order >= 4, "mass_order below 4 gives a singular mass matrix"),
             (self.penalty_order >= 1, "penalty_order must be at least 1"),
             (self.viscous_order >= 1, "viscous_order must be at least 1"),
