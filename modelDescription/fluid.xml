@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="tankslosh.fluid" guid="{9d5d8ac4-dcab-ae32-31d2-88ae1f88782d}" description="Liquid cargo in a vehicle tank: takes the tank&apos;s motion, returns the wrench of the liquid on the tank" author="tankslosh" version="0.1.0" generationTool="tankslosh fmi2 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="tankslosh.fluid" guid="{60628e97-2e6d-c03d-a68b-fcd5f3f2138d}" description="Liquid cargo in a vehicle tank: takes the tank&apos;s motion, returns the wrench of the liquid on the tank" author="tankslosh" version="0.1.0" generationTool="tankslosh fmi2 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="fluid" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="2" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -289,24 +289,24 @@
       <Real unit="s" min="0.0" start="0.002"/>
     </ScalarVariable>
     <!-- 55 -->
-    <ScalarVariable name="solver.reuse_jacobian" valueReference="0" description="ancf: keep the Newton matrix across communication points (about 1.6 times faster alone); a restored FMU state then replays to the Newton tolerance, not bit for bit, so leave it off under a master that rolls back" causality="parameter" variability="fixed" initial="exact">
-      <Boolean start="false"/>
-    </ScalarVariable>
-    <!-- 56 -->
     <ScalarVariable name="liquid.bulk_modulus" valueReference="48" description="ancf: incompressibility penalty k of U = k/2 int (J - 1)^2 dV0 (thesis Eq. 2.4)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa" min="0.0" start="100000000.0"/>
     </ScalarVariable>
-    <!-- 57 -->
+    <!-- 56 -->
     <ScalarVariable name="liquid.viscosity" valueReference="49" description="ancf: dynamic viscosity of the Navier-Stokes stress (water: 1e-3)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Pa.s" min="0.0" start="0.001"/>
     </ScalarVariable>
-    <!-- 58 -->
+    <!-- 57 -->
     <ScalarVariable name="contact.stiffness" valueReference="50" description="ancf, curved tanks: penalty stiffness K of the wall traction K d^1.5, in Pa/m^1.5 (0.4 mm under the half-full truck tank&apos;s 8 kPa)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" start="1000000000.0"/>
     </ScalarVariable>
-    <!-- 59 -->
+    <!-- 58 -->
     <ScalarVariable name="contact.friction" valueReference="51" description="ancf, curved tanks: Coulomb friction coefficient between liquid and wall (thesis Sec. 3.3.1: 0.5)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" start="0.5"/>
+    </ScalarVariable>
+    <!-- 59 -->
+    <ScalarVariable name="solver.reuse_jacobian" valueReference="0" description="ancf: keep the Newton matrix across communication points (about 1.5 times faster in fmpy alone); a restored FMU state then replays to the Newton tolerance, not bit for bit, so leave it off under a master that rolls back" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
     </ScalarVariable>
     <!-- 60 -->
     <ScalarVariable name="liquid.volume_error" valueReference="52" description="Relative volume error v/V0 - 1 of the liquid (0 for rigid)" causality="output" variability="continuous" initial="calculated">

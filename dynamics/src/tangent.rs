@@ -137,35 +137,6 @@ fn slot_in(symbolic: SymbolicSparseColMatRef<'_, usize>, row: usize, col: usize)
     rows.binary_search(&row).ok().map(|k| start + k)
 }
 
-impl Recording {
-    /// The slot of the next entry, (row, col): the recorded one if it is the same
-    /// entry, else searched and recorded in its place.
-    #[inline]
-    fn slot(
-        &mut self,
-        symbolic: SymbolicSparseColMatRef<'_, usize>,
-        row: usize,
-        col: usize,
-    ) -> Option<usize> {
-        let at = self.position;
-        self.position += 1;
-        // Rows, columns and slots fit u32: with_sequence checks the sizes.
-        let (r, c) = (row as u32, col as u32);
-        if let Some(&(er, ec, slot)) = self.sequence.entries.get(at) {
-            if (er, ec) == (r, c) {
-                return (slot != NO_SLOT).then_some(slot as usize);
-            }
-        }
-        let slot = slot_in(symbolic, row, col);
-        let recorded = (r, c, slot.map_or(NO_SLOT, |s| s as u32));
-        match self.sequence.entries.get_mut(at) {
-            Some(e) => *e = recorded,
-            None => self.sequence.entries.push(recorded),
-        }
-        slot
-    }
-}
-
 /// Where a [`Tangent::add`] outside the declared [`Pattern`] went.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct PatternMiss {
@@ -211,6 +182,35 @@ struct Recording {
     key: (usize, usize),
     sequence: Sequence,
     position: usize,
+}
+
+impl Recording {
+    /// The slot of the next entry, (row, col): the recorded one if it is the same
+    /// entry, else searched and recorded in its place.
+    #[inline]
+    fn slot(
+        &mut self,
+        symbolic: SymbolicSparseColMatRef<'_, usize>,
+        row: usize,
+        col: usize,
+    ) -> Option<usize> {
+        let at = self.position;
+        self.position += 1;
+        // Rows, columns and slots fit u32: with_sequence checks the sizes.
+        let (r, c) = (row as u32, col as u32);
+        if let Some(&(er, ec, slot)) = self.sequence.entries.get(at) {
+            if (er, ec) == (r, c) {
+                return (slot != NO_SLOT).then_some(slot as usize);
+            }
+        }
+        let slot = slot_in(symbolic, row, col);
+        let recorded = (r, c, slot.map_or(NO_SLOT, |s| s as u32));
+        match self.sequence.entries.get_mut(at) {
+            Some(e) => *e = recorded,
+            None => self.sequence.entries.push(recorded),
+        }
+        slot
+    }
 }
 
 impl Tangent {

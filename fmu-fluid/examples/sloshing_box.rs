@@ -20,10 +20,10 @@
 //! integrator fluid.fmu uses (generalized-alpha, ρ∞ = 0.8, steps halved on a Newton
 //! failure). `--ancf n` is an n × n × n mesh, `--ancf 8x1x8` one of 8 × 1 × 8.
 //!
-//! OUT_DIR gets `summary.csv` (one row a mesh) and `<kind>_<elements>.csv` (time,
-//! corner z and its rise, the centre of mass's x shift, both from linear potential
-//! theory ([`ForcedBox`], valid for small amplitudes), det J, volume error, kinetic
-//! energy, Newton iterations).
+//! OUT_DIR gets `summary.csv` (one row a mesh) and `<kind>_<nx>x<ny>x<nz>.csv` (time,
+//! corner z and its rise, the centre of mass's x shift, the same two from linear
+//! potential theory ([`ForcedBox`], valid for small amplitudes), det J, volume error,
+//! kinetic energy, Newton iterations).
 
 use std::error::Error;
 use std::fmt::Write as _;
@@ -33,16 +33,12 @@ use std::time::Instant;
 use dynamics::{GeneralizedAlpha, Params, State, System};
 use fluid::ancf_fidelity::RHO_INF;
 use fluid::liquid::{
-    potential::ForcedBox, settle, BoxMesh, LiquidBody, LiquidParams, SettleParams, TankMotion,
-    WallConditions, NODE_DOFS, STANDARD_GRAVITY,
+    potential::ForcedBox, settle, BoxMesh, LiquidBody, LiquidParams, SettleParams, WallConditions,
+    NODE_DOFS,
 };
-use nalgebra::Vector3;
 
 /// Edge of the liquid cube \[m\].
 const SIDE: f64 = 1.0;
-
-/// Odd modes of the linear theory's series.
-const THEORY_MODES: usize = 200;
 
 /// The study's settings, from the command line.
 struct Study {
@@ -61,14 +57,7 @@ struct Study {
 impl Study {
     /// The forcing, and the linear theory of the cube's response to it.
     fn forcing(&self) -> ForcedBox {
-        ForcedBox {
-            length: SIDE,
-            depth: SIDE,
-            amplitude: self.amplitude,
-            omega: self.omega,
-            gravity: STANDARD_GRAVITY,
-            modes: THEORY_MODES,
-        }
+        ForcedBox::new(SIDE, SIDE, self.amplitude, self.omega)
     }
 }
 
@@ -170,8 +159,8 @@ fn main() -> Result<(), Box<dyn Error>> {
     Ok(())
 }
 
-/// The liquid of an n × n × n mesh of `kind`, in a box 1 m long and wide with room
-/// above the cube.
+/// The liquid cube meshed `counts` as `kind`, in a box 1 m long and wide with room
+/// above it.
 fn body(
     study: &Study,
     kind: Kind,
@@ -185,12 +174,6 @@ fn body(
         Kind::Ffr(conditions) => LiquidBody::box_tank_ffr(&block, params, conditions)?,
     };
     Ok((body, block))
-}
-
-/// The box's motion at t: x = A sin(ω t), seen by the liquid as its acceleration.
-fn motion(theory: &ForcedBox, t: f64) -> TankMotion {
-    let a = theory.acceleration(t);
-    TankMotion { acceleration: Vector3::new(a, 0.0, 0.0), ..TankMotion::default() }
 }
 
 /// Settles the mesh hydrostatically, then shakes it for the duration; the CPU time
@@ -209,7 +192,7 @@ fn run(study: &Study, kind: Kind, counts: [usize; 3]) -> Result<Run, Box<dyn Err
     let v = vec![0.0; q.len()];
     let mut state = State::for_system(&body, 0.0, &q, &v)?;
     let mut integrator = GeneralizedAlpha::new(&body, params)?;
-    body.set_motion(motion(&theory, 0.0));
+    body.set_motion(theory.tank_motion(0.0));
     integrator.initialize(&mut body, &mut state)?;
     let mut rows = String::from(
         "time,corner_z,corner_rise,com_x_shift,theory_rise,theory_com_x_shift,min_det,volume_error,kinetic_energy,newton\n",
@@ -220,7 +203,7 @@ fn run(study: &Study, kind: Kind, counts: [usize; 3]) -> Result<Run, Box<dyn Err
     for k in 0..=steps {
         let t = k as f64 * study.step;
         if k > 0 {
-            body.set_motion(motion(&theory, t));
+            body.set_motion(theory.tank_motion(t));
             let report = integrator
                 .integrate_to(&mut body, &mut state, t)
                 .map_err(|e| format!("{} {counts:?} at t = {t:.3} s: {e}", kind.name()))?;
@@ -251,7 +234,8 @@ fn run(study: &Study, kind: Kind, counts: [usize; 3]) -> Result<Run, Box<dyn Err
 
 fn parse(args: Vec<String>) -> Result<Study, Box<dyn Error>> {
     let usage = "usage: sloshing_box OUT_DIR [--duration S] [--step S] [--amplitude M] \
-                 [--omega RAD_S] [--ancf n,..] [--ffr n,..] [--conditions translations|exact]";
+                 [--omega RAD_S] [--ancf n,..] [--ffr n,..] [--conditions translations|exact] \
+                 [--rotation-penalty PA]";
     let mut it = args.into_iter();
     let out = it.next().ok_or(usage)?;
     let mut study = Study {

@@ -135,16 +135,6 @@ fn ancf_parameters() -> Vec<Var> {
             2e-3,
         )
         .range(Some(0.0), None),
-    ]);
-    v.push(Var {
-        name: "solver.reuse_jacobian",
-        description: "ancf: keep the Newton matrix across communication points (about 1.6 times faster alone); a restored FMU state then replays to the Newton tolerance, not bit for bit, so leave it off under a master that rolls back",
-        causality: Causality::Parameter,
-        variability: Variability::Fixed,
-        ty: VarType::Boolean { start: false },
-        depends: Depends::Nothing,
-    });
-    v.extend([
         Var::parameter(
             "liquid.bulk_modulus",
             "ancf: incompressibility penalty k of U = k/2 int (J - 1)^2 dV0 (thesis Eq. 2.4)",
@@ -175,6 +165,14 @@ fn ancf_parameters() -> Vec<Var> {
         )
         .range(Some(0.0), None),
     ]);
+    v.push(Var {
+        name: "solver.reuse_jacobian",
+        description: "ancf: keep the Newton matrix across communication points (about 1.5 times faster in fmpy alone); a restored FMU state then replays to the Newton tolerance, not bit for bit, so leave it off under a master that rolls back",
+        causality: Causality::Parameter,
+        variability: Variability::Fixed,
+        ty: VarType::Boolean { start: false },
+        depends: Depends::Nothing,
+    });
     v
 }
 

@@ -11,22 +11,14 @@
 
 use fluid::ancf_fidelity::{AncfLiquid, AncfSetup};
 use fluid::liquid::potential::ForcedBox;
-use fluid::liquid::{ContactParams, LiquidParams, TankMotion, STANDARD_GRAVITY};
+use fluid::liquid::{ContactParams, LiquidParams};
 use fluid::tank::TankShape;
-use nalgebra::Vector3;
 
 const DURATION: f64 = 4.0;
 const STEP: f64 = 0.01;
 
 fn forcing() -> ForcedBox {
-    ForcedBox {
-        length: 1.0,
-        depth: 1.0,
-        amplitude: 0.01,
-        omega: 8.0,
-        gravity: STANDARD_GRAVITY,
-        modes: 200,
-    }
+    ForcedBox::new(1.0, 1.0, 0.01, 8.0)
 }
 
 /// Largest and RMS error of the centre of mass's x shift against the theory, over
@@ -47,17 +39,13 @@ fn centre_of_mass_error_with(nx: usize, nz: usize, params: LiquidParams) -> (f64
         reuse_jacobian: false,
         modes: 0,
     };
-    let motion = |t: f64| TankMotion {
-        acceleration: Vector3::new(theory.acceleration(t), 0.0, 0.0),
-        ..TankMotion::default()
-    };
-    let mut liquid = AncfLiquid::settled(setup, motion(0.0), 0.0).expect("settled box");
+    let mut liquid = AncfLiquid::settled(setup, theory.tank_motion(0.0), 0.0).expect("settled box");
     let x0 = liquid.outputs().unwrap().observation.centre_of_mass.x;
     let (mut largest, mut squares, mut peak) = (0.0f64, 0.0, 0.0f64);
     let steps = (DURATION / STEP).round() as usize;
     for k in 1..=steps {
         let (t0, t1) = ((k - 1) as f64 * STEP, k as f64 * STEP);
-        liquid.advance(|tau| motion(t0 + tau), t0, t1).expect("a converged step");
+        liquid.advance(|tau| theory.tank_motion(t0 + tau), t0, t1).expect("a converged step");
         let o = liquid.outputs().unwrap().observation;
         let expected = theory.centre_of_mass_shift(t1);
         let error = o.centre_of_mass.x - x0 - expected;
@@ -82,7 +70,8 @@ fn centre_of_mass_of_the_shaken_box_converges_to_linear_theory() {
     let coarse = centre_of_mass_error(4, 4);
     let fine = centre_of_mass_error(8, 8);
     assert!(fine.0 < 0.053 && fine.1 < 0.022, "8×1×8: {fine:?}");
-    // Halving the element size cuts the error by more than 4 (second order or better).
+    // Halving the element size cuts the RMS error fivefold (measured 5.1); finer than
+    // this it stalls near 2 % (docs/validation.md: the split first mode).
     assert!(coarse.1 > 4.0 * fine.1, "coarse {coarse:?}, fine {fine:?}");
 }
 

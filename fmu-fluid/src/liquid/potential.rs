@@ -22,6 +22,14 @@
 
 use std::f64::consts::PI;
 
+use nalgebra::Vector3;
+
+use super::motion::{TankMotion, STANDARD_GRAVITY};
+
+/// Odd modes [`ForcedBox::new`] sums: the wall elevation's terms fall as 1/n³, so 200
+/// leave about 1e-7 of it.
+const MODES: usize = 200;
+
 /// The shaken tank, its liquid and the series' length.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ForcedBox {
@@ -40,6 +48,19 @@ pub struct ForcedBox {
 }
 
 impl ForcedBox {
+    /// A tank `length` long filled to `depth` \[m\], shaken as A sin(ω t), under
+    /// standard gravity, with 200 modes.
+    pub fn new(length: f64, depth: f64, amplitude: f64, omega: f64) -> ForcedBox {
+        let gravity = STANDARD_GRAVITY;
+        ForcedBox { length, depth, amplitude, omega, gravity, modes: MODES }
+    }
+
+    /// The tank's motion at t as the liquid sees it: Ẍ along x, level, at rest.
+    pub fn tank_motion(&self, t: f64) -> TankMotion {
+        let acceleration = Vector3::new(self.acceleration(t), 0.0, 0.0);
+        TankMotion { acceleration, ..TankMotion::default() }
+    }
+
     /// Wave number k_n and frequency ω_n of mode n.
     pub fn mode(&self, n: usize) -> (f64, f64) {
         let k = n as f64 * PI / self.length;
@@ -89,7 +110,7 @@ mod tests {
     use super::*;
 
     fn shaken(omega: f64) -> ForcedBox {
-        ForcedBox { length: 1.0, depth: 1.0, amplitude: 0.01, omega, gravity: 9.81, modes: 200 }
+        ForcedBox::new(1.0, 1.0, 0.01, omega)
     }
 
     /// Forced far below the first mode, the surface follows the quasi-static tilt:

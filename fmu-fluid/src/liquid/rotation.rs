@@ -15,7 +15,9 @@
 //!
 //! (∂ skew(F)_mn / ∂ē_ia = ½ (δ_mi g_a[n] − δ_ni g_a[m])). R e_o = 0, since F = I at
 //! the reference. Not objective: a rigid turn of the liquid relative to the tank is
-//! penalized, which a liquid held by walls seldom makes.
+//! penalized, which a liquid held by walls seldom makes, and the couple it then puts
+//! on the liquid has no reaction on the tank (a contact-held liquid's wrench misses
+//! it; that is one more reason it is a study).
 
 use faer::Mat;
 
