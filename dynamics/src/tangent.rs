@@ -264,6 +264,22 @@ impl Tangent {
         }
     }
 
+    /// Adds the entries `values` of M, D and K (in that order) at local (i, j), each
+    /// scaled by its block's weight, with one pattern lookup: the cost of an assembly
+    /// is mostly lookups, and a body that writes all three blocks at the same entries
+    /// (a finite element's mass, damping and stiffness) needs a third of them.
+    #[inline]
+    pub fn add_mass_damping_stiffness(&mut self, i: usize, j: usize, values: [f64; 3]) {
+        let w = &self.weights;
+        let value = w[0] * values[0] + w[1] * values[1] + w[2] * values[2];
+        // A miss is reported against the first block that wrote something there.
+        let first = || {
+            let blocks = [Block::Mass, Block::Damping, Block::Stiffness];
+            blocks.into_iter().zip(values).find(|&(_, v)| v != 0.0).map_or(Block::Mass, |b| b.0)
+        };
+        self.accumulate_with(first, self.q_off + i, self.q_off + j, value);
+    }
+
     /// Adds a dense element matrix of `block`: `values` column-major,
     /// rows.len() × cols.len(), at local (rows\[a\], cols\[b\]).
     pub fn add_dense(&mut self, block: Block, rows: &[usize], cols: &[usize], values: &[f64]) {
@@ -312,6 +328,18 @@ impl Tangent {
 
     #[inline]
     fn accumulate(&mut self, block: Block, row: usize, col: usize, value: f64) {
+        self.accumulate_with(|| block, row, col, value);
+    }
+
+    /// [`Tangent::accumulate`], the block of a miss computed only on a miss.
+    #[inline]
+    fn accumulate_with(
+        &mut self,
+        block: impl FnOnce() -> Block,
+        row: usize,
+        col: usize,
+        value: f64,
+    ) {
         let slot = match &mut self.recording {
             Some(r) => r.slot(self.symbolic.as_ref(), row, col),
             None if value == 0.0 => return,
@@ -321,7 +349,7 @@ impl Tangent {
             Some(s) => self.values[s] += value,
             None if value == 0.0 => {}
             None => {
-                self.miss.get_or_insert(PatternMiss { block, row, col });
+                self.miss.get_or_insert_with(|| PatternMiss { block: block(), row, col });
             }
         }
     }

@@ -8,12 +8,26 @@ use nalgebra::DMatrix;
 pub trait BlockSink {
     /// Adds `value` to entry (i, j) of `block`.
     fn add(&mut self, block: Block, i: usize, j: usize, value: f64);
+
+    /// Adds `values` of M, D and K (in that order) to entry (i, j).
+    #[inline]
+    fn add_mass_damping_stiffness(&mut self, i: usize, j: usize, values: [f64; 3]) {
+        let blocks = [Block::Mass, Block::Damping, Block::Stiffness];
+        for (block, value) in blocks.into_iter().zip(values) {
+            self.add(block, i, j, value);
+        }
+    }
 }
 
 impl BlockSink for Tangent {
     #[inline]
     fn add(&mut self, block: Block, i: usize, j: usize, value: f64) {
         Tangent::add(self, block, i, j, value);
+    }
+
+    #[inline]
+    fn add_mass_damping_stiffness(&mut self, i: usize, j: usize, values: [f64; 3]) {
+        Tangent::add_mass_damping_stiffness(self, i, j, values);
     }
 }
 

@@ -476,11 +476,14 @@ impl LiquidBody {
                         if fj == FIXED {
                             continue;
                         }
-                        if a == b {
-                            sink.add(Block::Mass, fi, fj, m);
-                        }
-                        sink.add(Block::Damping, fi, fj, m * loads.coriolis[(a, b)]);
-                        sink.add(Block::Stiffness, fi, fj, m * loads.transport[(a, b)]);
+                        let identity = if a == b { m } else { 0.0 };
+                        let (coriolis, transport) =
+                            (loads.coriolis[(a, b)], loads.transport[(a, b)]);
+                        sink.add_mass_damping_stiffness(
+                            fi,
+                            fj,
+                            [identity, m * coriolis, m * transport],
+                        );
                     }
                 }
             }
@@ -517,8 +520,7 @@ impl LiquidBody {
         let (k, d) = (&self.work.tangent.stiffness, &self.work.tangent.damping);
         for (lj, &fj) in map.iter().enumerate().filter(|(_, &f)| f != FIXED) {
             for (li, &fi) in map.iter().enumerate().filter(|(_, &f)| f != FIXED) {
-                sink.add(Block::Stiffness, fi, fj, k[(li, lj)]);
-                sink.add(Block::Damping, fi, fj, d[(li, lj)]);
+                sink.add_mass_damping_stiffness(fi, fj, [0.0, d[(li, lj)], k[(li, lj)]]);
             }
         }
     }
