@@ -16,9 +16,9 @@ pub enum Failure {
     /// The residual, the constraints or the increment held a NaN or an infinity.
     #[error("non-finite residual or increment")]
     NonFinite,
-    /// The sparse LU found no pivot.
+    /// The sparse factorization found no pivot.
     #[error(transparent)]
-    Singular(#[from] crate::lu::LuFailure),
+    Singular(#[from] crate::linear::FactorizationFailure),
     /// The model refused to evaluate.
     #[error(transparent)]
     Model(#[from] crate::system::ModelError),

@@ -2,9 +2,11 @@
 //! communication step.
 
 use crate::alpha::AlphaCoefficients;
+use crate::anderson::Anderson;
 use crate::error::{Error, Report, Stats};
 use crate::fd::FiniteDiff;
-use crate::lu::SparseLu;
+use crate::linear::LinearSolver;
+use crate::linear::{Factorization, Factors};
 use crate::newton::{Reuse, StepError, Work};
 use crate::params::{Landing, Params};
 use crate::state::State;
@@ -22,9 +24,10 @@ pub struct GeneralizedAlpha {
     pub(crate) params: Params,
     pub(crate) coef: AlphaCoefficients,
     pub(crate) jac: Tangent,
-    pub(crate) lu: SparseLu,
+    pub(crate) lu: Factorization,
     pub(crate) fd: FiniteDiff,
     pub(crate) work: Work,
+    pub(crate) anderson: Anderson,
     pub(crate) drift: Drift,
     /// Step size of the current factorization; None when there is none to reuse.
     pub(crate) factor_h: Option<f64>,
@@ -39,7 +42,7 @@ pub struct GeneralizedAlpha {
 /// A factored Newton matrix of one step, to restart that step with.
 #[derive(Clone, Debug)]
 pub struct StepMatrix {
-    numeric: faer::sparse::linalg::lu::NumericLu<usize, f64>,
+    factors: Factors,
     diag: Vec<f64>,
     h: f64,
 }
@@ -60,8 +63,18 @@ impl GeneralizedAlpha {
         let mut pattern = Pattern::new(n_q, n_c);
         sys.pattern(&mut pattern);
         let jac = Tangent::new(pattern);
-        let lu =
-            SparseLu::new(jac.symbolic(), params.par()).map_err(|e| Error::Setup(e.to_string()))?;
+        if params.linear_solver == LinearSolver::SymmetricLdlt && n_c > 0 {
+            return Err(Error::Setup(format!(
+                "the symmetric LDLT solver is for unconstrained systems; this one has {n_c} constraints"
+            )));
+        }
+        if params.newton.anderson_depth > 0 && n_c > 0 {
+            return Err(Error::Setup(format!(
+                "Anderson acceleration is for unconstrained systems; this one has {n_c} constraints"
+            )));
+        }
+        let lu = Factorization::new(params.linear_solver, jac.symbolic(), params.par())
+            .map_err(|e| Error::Setup(e.to_string()))?;
         let z = |n| vec![0.0; n];
         Ok(GeneralizedAlpha {
             params,
@@ -70,6 +83,7 @@ impl GeneralizedAlpha {
             lu,
             fd: FiniteDiff::new(n_q, n_c),
             work: Work::new(n_q, n_c),
+            anderson: Anderson::new(n_q, params.newton.anderson_depth),
             drift: Drift { q: z(n_q), plus: z(n_c), minus: z(n_c), mid: z(n_c) },
             factor_h: None,
             reuse: Reuse::default(),
@@ -130,13 +144,13 @@ impl GeneralizedAlpha {
     /// there is none pending).
     pub fn step_matrix(&self) -> Option<StepMatrix> {
         let h = self.prepared_h?;
-        Some(StepMatrix { numeric: self.lu.numeric()?, diag: self.work.diag.clone(), h })
+        Some(StepMatrix { factors: self.lu.factors()?, diag: self.work.diag.clone(), h })
     }
 
     /// Makes `m` (from [`GeneralizedAlpha::step_matrix`] of an integrator of the same
     /// system) the matrix the next step of its size starts with.
     pub fn set_step_matrix(&mut self, m: StepMatrix) {
-        self.lu.set_numeric(m.numeric);
+        self.lu.set_factors(m.factors);
         self.work.diag = m.diag;
         (self.factor_h, self.prepared_h) = (Some(m.h), Some(m.h));
     }

@@ -8,13 +8,14 @@
 //! [`System`]; two systems joined at a port are again one ([`Coupled`]).
 
 mod alpha;
+mod anderson;
 mod check;
 mod coupled;
 mod error;
 mod fd;
 mod init;
 mod integrator;
-mod lu;
+mod linear;
 pub mod multibody;
 mod newton;
 mod params;
@@ -29,7 +30,7 @@ pub use error::{Error, Failure, Report, Stats};
 pub use fd::FiniteDiff;
 pub use init::InitReport;
 pub use integrator::{GeneralizedAlpha, StepMatrix};
-pub use lu::LuFailure;
+pub use linear::{FactorizationFailure, LinearSolver};
 pub use params::{Landing, NewtonParams, Params};
 pub use state::State;
 pub use system::{Block, Blocks, ModelError, Point, System};

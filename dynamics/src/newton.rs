@@ -88,10 +88,10 @@ struct Progress {
 }
 
 /// Back-off of Jacobian reuse across steps: when a kept matrix had to be replaced
-/// within a step, the next `wait` steps start fresh, `backoff` doubling (up to 64)
-/// each time reuse fails again and resetting when it succeeds. A linear system
-/// keeps one matrix for ever; a stiff rotating one (penalty, contact) tries reuse
-/// only every 64th step.
+/// within a step, the next `wait` steps start fresh, `backoff` doubling (up to
+/// [`NewtonParams::max_reuse_backoff`]) each time reuse fails again and resetting
+/// when it succeeds. A linear system keeps one matrix for ever; a stiff rotating one
+/// (penalty, contact) tries reuse only every 64th step at the default cap.
 #[derive(Clone, Copy, Debug, Default)]
 pub(crate) struct Reuse {
     backoff: u32,
@@ -99,13 +99,11 @@ pub(crate) struct Reuse {
 }
 
 impl Reuse {
-    const MAX_BACKOFF: u32 = 64;
-
-    fn record(&mut self, stale_start: bool, replaced: bool) {
+    fn record(&mut self, stale_start: bool, replaced: bool, cap: u32) {
         if !stale_start {
             self.wait = self.wait.saturating_sub(1);
         } else if replaced {
-            self.backoff = (2 * self.backoff).clamp(1, Self::MAX_BACKOFF);
+            self.backoff = if cap == 0 { 0 } else { (2 * self.backoff).clamp(1, cap) };
             self.wait = self.backoff;
         } else {
             self.backoff = 0;
@@ -173,6 +171,7 @@ impl GeneralizedAlpha {
             }));
         }
         self.stats.factorizations += 1;
+        self.anderson.clear();
         (self.factor_h, self.prepared_h) = (None, None);
         self.lu.factor(self.jac.matrix()).map_err(Failure::from)?;
         self.jac.diagonal(&mut self.work.diag);
@@ -196,6 +195,7 @@ impl GeneralizedAlpha {
         let np = self.params.newton;
         let (bp, gp) = self.coef.newton_weights(h);
         self.predict(s, h);
+        self.anderson.clear();
         // A matrix prepared at this step's predictor is as good as a fresh one.
         let prepared = self.prepared_h.take() == Some(h);
         let stale_start = !prepared && self.reusable(h);
@@ -218,6 +218,7 @@ impl GeneralizedAlpha {
                     return Err(p.reject(cause));
                 }
                 self.predict(s, h);
+                self.anderson.clear();
                 p.restart_full();
                 continue;
             }
@@ -227,7 +228,7 @@ impl GeneralizedAlpha {
                 && p.residual <= 1.0
                 && self.constraint_max() <= np.constraint_tol
             {
-                self.reuse.record(stale_start, p.refactored);
+                self.reuse.record(stale_start, p.refactored, np.max_reuse_backoff);
                 return Ok(p.iterations);
             }
             if p.since_restart >= np.max_iterations || p.theta > np.divergence_rate {
@@ -237,13 +238,14 @@ impl GeneralizedAlpha {
                     } else {
                         Failure::NotConverged
                     };
-                    self.reuse.record(stale_start, true);
+                    self.reuse.record(stale_start, true, np.max_reuse_backoff);
                     return Err(p.reject(cause));
                 }
                 p.escalate();
                 if p.refactor {
                     // A matrix from an earlier step led astray: start over from the predictor.
                     self.predict(s, h);
+                    self.anderson.clear();
                 }
                 continue;
             }
@@ -272,7 +274,11 @@ impl GeneralizedAlpha {
             && self.factor_h.is_some_and(|hf| (h / hf - 1.0).abs() <= 0.05)
     }
 
-    /// Solves for (Δq, Δλ̂), updates the trial point, returns the scaled increment.
+    /// Solves for (Δq, Δλ̂), updates the trial point by it (Anderson-accelerated if
+    /// enabled), returns the scaled norm of the plain increment: it estimates the
+    /// current iterate's distance to the solution whether or not the step taken was
+    /// accelerated, so the convergence test and the contraction rate mean the same
+    /// with and without acceleration.
     fn solve_update(&mut self, bp: f64, gp: f64) -> Result<f64, Failure> {
         let w = &mut self.work;
         let nq = w.q.len();
@@ -286,13 +292,15 @@ impl GeneralizedAlpha {
         if !w.rhs.iter().all(|x| x.is_finite()) {
             return Err(Failure::NonFinite);
         }
-        let (np, mut sum) = (self.params.newton, 0.0);
+        let np = self.params.newton;
+        let weight = |q: f64| np.atol + np.rtol * q.abs();
+        let sum: f64 = (0..nq).map(|i| (w.rhs[i] / weight(w.q[i] + w.rhs[i])).powi(2)).sum();
+        self.anderson.accelerate(&w.q, &mut w.rhs[..nq]);
         for i in 0..nq {
             let dq = w.rhs[i];
             w.q[i] += dq;
             w.v[i] += gp / bp * dq;
             w.vdot[i] += dq / bp;
-            sum += (dq / (np.atol + np.rtol * w.q[i].abs())).powi(2);
         }
         for (l, d) in w.lambda.iter_mut().zip(&w.rhs[nq..]) {
             *l += d / bp;

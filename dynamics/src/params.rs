@@ -1,6 +1,7 @@
 //! Parameters of the integrator, each default with the reason for its value.
 
 use crate::error::Error;
+use crate::linear::LinearSolver;
 
 /// Newton iteration and its convergence test.
 ///
@@ -42,6 +43,17 @@ pub struct NewtonParams {
     /// A step is easy if it converged within this many iterations. Default 4: two
     /// more than quadratic Newton from a good predictor needs.
     pub easy_iterations: u32,
+    /// Increments of the current matrix that Anderson acceleration combines (at most
+    /// [`crate::anderson::MAX_DEPTH`]); 0 (default): plain modified Newton. It pays
+    /// where a kept matrix is slow to converge and a factorization costs many
+    /// residuals; unconstrained systems only.
+    pub anderson_depth: usize,
+    /// Steps that start from a fresh matrix, at most, after a kept one had to be
+    /// replaced within its step (doubling from 1 with each failure in a row, see
+    /// `newton::Reuse`). Default 64: a stiff rotating system stops paying for stale
+    /// matrices. 0: every step tries the kept matrix, for systems whose matrix a
+    /// replacement within the step makes current again (the ANCF liquid).
+    pub max_reuse_backoff: u32,
 }
 
 impl Default for NewtonParams {
@@ -55,6 +67,8 @@ impl Default for NewtonParams {
             refactor_iterations: 3,
             divergence_rate: 2.0,
             easy_iterations: 4,
+            anderson_depth: 0,
+            max_reuse_backoff: 64,
         }
     }
 }
@@ -103,6 +117,8 @@ pub struct Params {
     /// Threads of the sparse LU; 1 (default) is sequential: an FMU runs inside a
     /// host tool that owns its threads.
     pub threads: usize,
+    /// The Newton matrix's factorization. Default [`LinearSolver::Lu`].
+    pub linear_solver: LinearSolver,
     /// Newton settings.
     pub newton: NewtonParams,
 }
@@ -117,6 +133,7 @@ impl Default for Params {
             reuse_jacobian: true,
             landing: Landing::Even,
             threads: 1,
+            linear_solver: LinearSolver::Lu,
             newton: NewtonParams::default(),
         }
     }
@@ -135,6 +152,10 @@ impl Params {
             (n.max_iterations >= 1, "newton.max_iterations must be at least 1"),
             (n.rtol >= 0.0 && n.atol > 0.0, "newton.atol must be positive, rtol non-negative"),
             (n.constraint_tol > 0.0, "newton.constraint_tol must be positive"),
+            (
+                n.anderson_depth <= crate::anderson::MAX_DEPTH,
+                "newton.anderson_depth must be at most 8",
+            ),
             (
                 n.refactor_rate > 0.0 && n.refactor_rate < n.divergence_rate,
                 "need 0 < refactor_rate < divergence_rate",

@@ -1,11 +1,12 @@
 //! Nothing allocates inside a step after the first: a counting global allocator
 //! (this test binary only) sees zero allocations over many communication steps of a
-//! constrained and of a stiff system, including rejections and refactorizations.
+//! constrained and of a stiff system, including rejections and refactorizations, with
+//! either factorization and with Anderson acceleration.
 
 mod common;
 
 use common::{params, start, PenaltyPendulum, Pendulum};
-use dynamics::{Landing, Params, State};
+use dynamics::{Landing, LinearSolver, NewtonParams, Params, State};
 use std::alloc::{GlobalAlloc, Layout, System as Heap};
 use std::cell::Cell;
 
@@ -66,13 +67,22 @@ fn pendulum_steps(landing: Landing) {
     assert_eq!(after.0, before.0);
 }
 
+/// Also with Anderson acceleration and with the symmetric LDLT.
 #[test]
 fn stiff_penalty_steps_allocate_nothing() {
-    let mut sys = PenaltyPendulum { m: 1.0, l: 1.0, kp: 1e9 };
-    let q0 = [0.8, -0.6];
-    let (mut int, mut s) = start(&mut sys, params(0.01, 0.5), State::new(0.0, &q0, &[0.0, 0.0], 0));
-    int.integrate_to(&mut sys, &mut s, 0.02).unwrap();
-    let before = allocations();
-    int.integrate_to(&mut sys, &mut s, 2.0).unwrap();
-    assert_eq!(allocations(), before);
+    let accelerated = NewtonParams { anderson_depth: 2, ..NewtonParams::default() };
+    let variants = [
+        params(0.01, 0.5),
+        Params { newton: accelerated, ..params(0.01, 0.5) },
+        Params { linear_solver: LinearSolver::SymmetricLdlt, ..params(0.01, 0.5) },
+    ];
+    for p in variants {
+        let mut sys = PenaltyPendulum { m: 1.0, l: 1.0, kp: 1e9 };
+        let q0 = [0.8, -0.6];
+        let (mut int, mut s) = start(&mut sys, p, State::new(0.0, &q0, &[0.0, 0.0], 0));
+        int.integrate_to(&mut sys, &mut s, 0.02).unwrap();
+        let before = allocations();
+        int.integrate_to(&mut sys, &mut s, 2.0).unwrap();
+        assert_eq!(allocations(), before, "{p:?}");
+    }
 }

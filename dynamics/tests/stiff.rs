@@ -5,7 +5,7 @@
 mod common;
 
 use common::{elliptic_k, params, start, upward_crossings, PenaltyPendulum, G};
-use dynamics::State;
+use dynamics::{GeneralizedAlpha, LinearSolver, Params, State};
 
 #[test]
 fn penalty_pendulum_is_stable_far_beyond_the_explicit_limit() {
@@ -67,4 +67,39 @@ fn stiff_mode_is_damped_at_rho_inf_per_step() {
             assert!(residual < bound, "rho_inf = {rho}: {residual}");
         }
     }
+}
+
+/// [`LinearSolver::SymmetricLdlt`] on the penalty pendulum, whose Newton matrix is
+/// symmetric: the same iterations and factorizations as the LU, and the same motion up
+/// to rounding (measured 3.1e-14 m in q after 4 s).
+#[test]
+fn symmetric_ldlt_follows_the_lu_where_the_matrix_is_symmetric() {
+    let run = |linear_solver| {
+        let mut sys = PenaltyPendulum { m: 1.0, l: 1.0, kp: 1e9 };
+        let theta0 = 60f64.to_radians();
+        let q0 = [sys.l * theta0.sin(), -sys.l * theta0.cos()];
+        let p = Params { linear_solver, ..params(0.01, 0.5) };
+        let (mut int, mut s) = start(&mut sys, p, State::new(0.0, &q0, &[0.0, 0.0], 0));
+        int.integrate_to(&mut sys, &mut s, 4.0).unwrap();
+        (s.q, int.stats())
+    };
+    let (q_lu, lu) = run(LinearSolver::Lu);
+    let (q_ldlt, ldlt) = run(LinearSolver::SymmetricLdlt);
+    let dq = q_lu.iter().zip(&q_ldlt).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
+    println!("LU {lu:?}\nLDLT {ldlt:?}\nmax |dq| {dq:e} m");
+    assert_eq!(
+        (lu.newton_iterations, lu.factorizations),
+        (ldlt.newton_iterations, ldlt.factorizations)
+    );
+    assert!(dq < 1e-13, "{dq:e}");
+}
+
+/// The symmetric solver has no pivoting to handle a constraint block's zero diagonal:
+/// a constrained system is refused when the integrator is built.
+#[test]
+fn symmetric_ldlt_refuses_a_constrained_system() {
+    let sys = common::Pendulum::new();
+    let p = Params { linear_solver: LinearSolver::SymmetricLdlt, ..params(0.01, 0.5) };
+    let message = GeneralizedAlpha::new(&sys, p).err().unwrap().to_string();
+    assert!(message.contains("unconstrained systems; this one has 1 constraints"), "{message}");
 }

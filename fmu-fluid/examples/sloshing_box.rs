@@ -6,7 +6,8 @@
 //! ```sh
 //! cargo run --release -p fmu-fluid --example sloshing_box -- OUT_DIR \
 //!     [--duration 4] [--step 0.01] [--amplitude 0.1] [--omega 8] \
-//!     [--ancf 1,2,3,4] [--ffr 3,4,5,6,8] [--conditions translations|exact] [--rotation-penalty 0]
+//!     [--ancf 1,2,3,4] [--ffr 3,4,5,6,8] [--conditions translations|exact] [--rotation-penalty 0] \
+//!     [--linear-solver ldlt|lu]
 //! ```
 //!
 //! The forcing f(t) = 0.1 sin(8t) of the thesis is read as the box's displacement
@@ -18,7 +19,8 @@
 //! the matching continuity conditions); the ANCF/FFR meshes the reference conditions
 //! of Table 4.2 ([`WallConditions::Translations`], or `Exact`). Each run uses the
 //! integrator fluid.fmu uses (generalized-alpha, ρ∞ = 0.8, steps halved on a Newton
-//! failure). `--ancf n` is an n × n × n mesh, `--ancf 8x1x8` one of 8 × 1 × 8.
+//! failure, the LDLᵀ of the Newton matrix's symmetric part as for any box; `--linear-solver
+//! lu` the exact LU instead). `--ancf n` is an n × n × n mesh, `--ancf 8x1x8` one of 8 × 1 × 8.
 //!
 //! OUT_DIR gets `summary.csv` (one row a mesh) and `<kind>_<nx>x<ny>x<nz>.csv` (time,
 //! corner z and its rise, the centre of mass's x shift, the same two from linear
@@ -30,7 +32,7 @@ use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
-use dynamics::{GeneralizedAlpha, Params, State, System};
+use dynamics::{GeneralizedAlpha, LinearSolver, Params, State, System};
 use fluid::ancf_fidelity::RHO_INF;
 use fluid::liquid::{
     potential::ForcedBox, settle, BoxMesh, LiquidBody, LiquidParams, SettleParams, WallConditions,
@@ -52,6 +54,7 @@ struct Study {
     conditions: WallConditions,
     /// [`LiquidParams::rotation_penalty`] \[Pa\].
     rotation_penalty: f64,
+    linear_solver: LinearSolver,
 }
 
 impl Study {
@@ -187,8 +190,13 @@ fn run(study: &Study, kind: Kind, counts: [usize; 3]) -> Result<Run, Box<dyn Err
     settle(&mut body, &mut q, &SettleParams::default())?;
     let z0 = body.global_coordinates(&q)[corner];
     let x0 = body.observe(&q, &vec![0.0; q.len()])?.centre_of_mass.x;
-    let params =
-        Params { h: study.step, h_min: study.step / 1024.0, rho_inf: RHO_INF, ..Params::default() };
+    let params = Params {
+        h: study.step,
+        h_min: study.step / 1024.0,
+        rho_inf: RHO_INF,
+        linear_solver: study.linear_solver,
+        ..Params::default()
+    };
     let v = vec![0.0; q.len()];
     let mut state = State::for_system(&body, 0.0, &q, &v)?;
     let mut integrator = GeneralizedAlpha::new(&body, params)?;
@@ -235,7 +243,7 @@ fn run(study: &Study, kind: Kind, counts: [usize; 3]) -> Result<Run, Box<dyn Err
 fn parse(args: Vec<String>) -> Result<Study, Box<dyn Error>> {
     let usage = "usage: sloshing_box OUT_DIR [--duration S] [--step S] [--amplitude M] \
                  [--omega RAD_S] [--ancf n,..] [--ffr n,..] [--conditions translations|exact] \
-                 [--rotation-penalty PA]";
+                 [--rotation-penalty PA] [--linear-solver ldlt|lu]";
     let mut it = args.into_iter();
     let out = it.next().ok_or(usage)?;
     let mut study = Study {
@@ -248,6 +256,7 @@ fn parse(args: Vec<String>) -> Result<Study, Box<dyn Error>> {
         ffr: [3, 4, 5, 6, 8].map(|n| [n; 3]).to_vec(),
         conditions: WallConditions::Translations,
         rotation_penalty: 0.0,
+        linear_solver: LinearSolver::SymmetricLdlt,
     };
     while let Some(flag) = it.next() {
         let value = it.next().ok_or(format!("{flag} needs a value; {usage}"))?;
@@ -273,6 +282,13 @@ fn parse(args: Vec<String>) -> Result<Study, Box<dyn Error>> {
                     other => {
                         return Err(format!("--conditions {other}: translations or exact").into())
                     }
+                }
+            }
+            "--linear-solver" => {
+                study.linear_solver = match value.as_str() {
+                    "ldlt" => LinearSolver::SymmetricLdlt,
+                    "lu" => LinearSolver::Lu,
+                    other => return Err(format!("--linear-solver {other}: ldlt or lu").into()),
                 }
             }
             other => return Err(format!("unknown option {other}; {usage}").into()),

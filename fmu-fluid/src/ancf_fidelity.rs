@@ -17,7 +17,9 @@
 
 use std::sync::{Arc, Mutex};
 
-use dynamics::{Error, GeneralizedAlpha, NewtonParams, Params, State, Stats, StepMatrix, System};
+use dynamics::{
+    Error, GeneralizedAlpha, LinearSolver, NewtonParams, Params, State, Stats, StepMatrix, System,
+};
 use nalgebra::DMatrix;
 
 use crate::liquid::{
@@ -50,6 +52,11 @@ const CONTACT_SETTLE_SHIFT: f64 = 1e4;
 /// 2,454 in 48 s).
 const REUSED_REFACTOR: u32 = 8;
 
+/// Increments of a kept Newton matrix that Anderson acceleration combines. The
+/// prescribed lane change measured 2 as good as 3 or 4 (Newton iterations within
+/// 1 %); see docs/performance.md for what it saves.
+const ANDERSON_DEPTH: usize = 2;
+
 /// How the ANCF liquid is built: the tank, the fill, the mesh and the solver.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct AncfSetup {
@@ -75,13 +82,20 @@ pub struct AncfSetup {
 
 impl AncfSetup {
     /// The integrator parameters: generalized-alpha with ρ∞ = [`RHO_INF`], steps
-    /// halved on a Newton failure down to step/1024 (then fmi2Discard), and the Newton
-    /// matrix kept across sub-steps only with `reuse_jacobian`.
+    /// halved on a Newton failure down to step/1024 (then fmi2Discard), Newton
+    /// accelerated over [`ANDERSON_DEPTH`] increments, and the Newton matrix kept
+    /// across sub-steps only with `reuse_jacobian`.
     fn integrator_params(&self) -> Result<Params, String> {
+        let accelerated =
+            NewtonParams { anderson_depth: ANDERSON_DEPTH, ..NewtonParams::default() };
         let newton = if self.reuse_jacobian {
-            NewtonParams { refactor_iterations: REUSED_REFACTOR, ..NewtonParams::default() }
+            NewtonParams {
+                refactor_iterations: REUSED_REFACTOR,
+                max_reuse_backoff: 0,
+                ..accelerated
+            }
         } else {
-            NewtonParams::default()
+            accelerated
         };
         let p = Params {
             h: self.step,
@@ -89,10 +103,27 @@ impl AncfSetup {
             rho_inf: RHO_INF,
             reuse_jacobian: self.reuse_jacobian,
             newton,
+            linear_solver: self.linear_solver(),
             ..Params::default()
         };
         p.validate().map_err(|e| format!("solver.step = {}: {e}", self.step))?;
         Ok(p)
+    }
+
+    /// The Newton matrix's factorization: the LDLᵀ of its symmetric part when the
+    /// matrix is symmetric but for small terms (a box with exact walls, or
+    /// frictionless contact: measured, the same iterations as the LU on the truck
+    /// lane change, at 0.7 of its wall time), the exact LU otherwise. Friction's
+    /// dependence on the normal pressure is unsymmetric and as large as μ times the
+    /// contact stiffness: with it, the symmetric part doubles the factorizations.
+    fn linear_solver(&self) -> LinearSolver {
+        let frictionless =
+            matches!(self.shape, TankShape::Box { .. }) || self.contact.friction == 0.0;
+        if frictionless && self.modes == 0 {
+            LinearSolver::SymmetricLdlt
+        } else {
+            LinearSolver::Lu
+        }
     }
 
     fn body(&self) -> Result<LiquidBody, String> {

@@ -34,8 +34,9 @@ fn lateral_step(reuse_jacobian: bool) -> (Vec<f64>, dynamics::Stats) {
     (com, liquid.integrator_stats())
 }
 
-/// Measured: 58 factorizations against 92 (242 Newton iterations against 218); the
-/// centre of mass within 3.7e-7 m of the fresh run's, 4.8e-6 of its 77 mm excursion.
+/// Measured (Anderson-accelerated Newton in both): 33 factorizations against 64 (246
+/// Newton iterations against 176); the centre of mass within 1.3e-9 m of the fresh
+/// run's, 1.7e-8 of its 77 mm excursion. (Plain modified Newton took 58 and 92.)
 #[test]
 fn a_kept_matrix_saves_factorizations_and_finds_the_same_motion() {
     let (fresh, fresh_stats) = lateral_step(false);
@@ -45,9 +46,9 @@ fn a_kept_matrix_saves_factorizations_and_finds_the_same_motion() {
     let difference = fresh.iter().zip(&kept).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
     eprintln!("excursion {excursion:.3e} m, largest difference {difference:.3e} m");
     assert!(excursion > 5e-3, "the liquid moved: {excursion}");
-    assert!(difference < 5e-6 * excursion, "{difference} of {excursion}");
+    assert!(difference < 2e-8 * excursion, "{difference} of {excursion}");
     assert!(
-        100 * kept_stats.factorizations < 65 * fresh_stats.factorizations,
+        100 * kept_stats.factorizations < 55 * fresh_stats.factorizations,
         "kept {kept_stats:?}, fresh {fresh_stats:?}"
     );
 }

@@ -1,24 +1,33 @@
 //! Cost of one force evaluation and one tangent on a mesh of the truck's size (48
 //! elements, 105 nodes, 1,260 coordinates: the box 6×2×4 has exactly the thesis
-//! truck mesh's counts). A measurement, not a timed test: run with
+//! truck mesh's counts), and of the Newton matrix's factorizations on the truck mesh
+//! itself. Measurements, not timed tests: run with
 //! `cargo test --release -p fmu-fluid --test liquid_performance -- --ignored --nocapture`.
 
 mod liquid_common;
 
 use std::time::Instant;
 
-use dynamics::{Pattern, Point, System, Tangent};
-use fluid::liquid::{LiquidParams, TankMotion};
+use dynamics::{GeneralizedAlpha, LinearSolver, Params, Pattern, Point, State, System, Tangent};
+use fluid::liquid::{
+    settle, Contact, ContactParams, Dofs, LiquidBody, LiquidParams, SettleParams, TankMesh,
+    TankMotion,
+};
 use liquid_common::{box_body, Lcg};
 use nalgebra::Vector3;
 
+/// The best of five batches of `calls` calls (the machines are noisy), per call.
 fn seconds_per_call(calls: usize, mut f: impl FnMut()) -> f64 {
     f();
-    let start = Instant::now();
-    for _ in 0..calls {
-        f();
-    }
-    start.elapsed().as_secs_f64() / calls as f64
+    (0..5)
+        .map(|_| {
+            let start = Instant::now();
+            for _ in 0..calls {
+                f();
+            }
+            start.elapsed().as_secs_f64() / calls as f64
+        })
+        .fold(f64::INFINITY, f64::min)
 }
 
 #[test]
@@ -56,5 +65,49 @@ fn force_and_tangent_cost_on_48_elements() {
         tangent * 1e3,
         triplets * 1e3,
         setup * 1e3
+    );
+}
+
+/// One Newton matrix of the thesis truck mesh (6 × 4 × 2, 1,260 coordinates, held by
+/// contact), settled half full: the tangent's assembly alone, and assembly plus
+/// factorization by each [`LinearSolver`] (`GeneralizedAlpha::prepare_step_matrix`,
+/// the integrator's own path); the differences are the factorizations' costs.
+#[test]
+#[ignore = "a measurement: run in release"]
+fn newton_matrix_cost_on_the_truck_mesh() {
+    let mesh = TankMesh::new(TankMesh::truck().shape, 0.5, [6, 4, 2]).unwrap();
+    let built = mesh.build().unwrap();
+    let contact_params = ContactParams { reference_gaps: true, ..ContactParams::default() };
+    let contact = Contact::new(&built, mesh.shape, contact_params).unwrap();
+    let dofs = Dofs::from_mask(&vec![false; built.coordinate_count()]);
+    let mut body = LiquidBody::with_contact(built, dofs, LiquidParams::default(), contact).unwrap();
+    let mut q = body.reference_coordinates();
+    settle(&mut body, &mut q, &SettleParams { initial_shift: 1e4, ..SettleParams::default() })
+        .unwrap();
+    let n = q.len();
+    let v = Lcg(5).vector(n, 0.05);
+    let state = State::for_system(&body, 0.0, &q, &v).unwrap();
+    let mut pattern = Pattern::new(n, 0);
+    body.pattern(&mut pattern);
+    let mut jac = Tangent::new(pattern);
+    let x = Point { q: &q, v: &v, vdot: &vec![0.0; n], lambda: &[] };
+    let tangent = seconds_per_call(10, || {
+        body.tangent(0.0, &x, &mut jac).unwrap();
+    });
+    let mut with = |linear_solver| {
+        let params = Params { h: 0.01, linear_solver, ..Params::default() };
+        let mut integrator = GeneralizedAlpha::new(&body, params).unwrap();
+        seconds_per_call(10, || integrator.prepare_step_matrix(&mut body, &state, 0.01).unwrap())
+    };
+    let (lu, ldlt) = (with(LinearSolver::Lu), with(LinearSolver::SymmetricLdlt));
+    eprintln!(
+        "truck mesh, {n} coordinates: tangent {:.2} ms; tangent + LU {:.2} ms (LU {:.2} ms); \
+         tangent + LDLT of the symmetric part {:.2} ms (LDLT {:.2} ms); LU / LDLT {:.2}",
+        tangent * 1e3,
+        lu * 1e3,
+        (lu - tangent) * 1e3,
+        ldlt * 1e3,
+        (ldlt - tangent) * 1e3,
+        (lu - tangent) / (ldlt - tangent)
     );
 }

@@ -8,7 +8,7 @@
 //! goes to the liquid, which settles. The liquid's weight goes back to the truck,
 //! whose reference pose takes it as its static load.
 
-use dynamics::{Coupled, Landing, NewtonParams, Params, State, System};
+use dynamics::{Coupled, Landing, LinearSolver, NewtonParams, Params, State, System};
 use fluid::liquid::LiquidBody;
 use fluid::FluidModel;
 use fmi2::slave::{Model, ModelError, Values};
@@ -176,7 +176,8 @@ fn joined_state(system: &Joined, liquid: &State, truck: &State) -> State {
 /// One time grid: the smaller of the two internal steps, dividing the macro step;
 /// the liquid's numerical damping; the truck's absolute position tolerance (its
 /// coordinates grow along the road), relative 1e-10 for the liquid's; Jacobian reuse,
-/// since nothing needs bitwise replay here.
+/// since nothing needs bitwise replay here; the exact LU and plain modified Newton,
+/// which the vehicle's constraints need whatever the liquid's own solver uses.
 fn joined_params(liquid: &Params, truck: &Params, macro_step: f64) -> Params {
     let h = liquid.h.min(truck.h).min(macro_step);
     Params {
@@ -185,7 +186,13 @@ fn joined_params(liquid: &Params, truck: &Params, macro_step: f64) -> Params {
         rho_inf: liquid.rho_inf,
         reuse_jacobian: true,
         landing: Landing::Even,
-        newton: NewtonParams { rtol: 1e-10, atol: truck.newton.atol, ..liquid.newton },
+        linear_solver: LinearSolver::Lu,
+        newton: NewtonParams {
+            rtol: 1e-10,
+            atol: truck.newton.atol,
+            anderson_depth: 0,
+            ..liquid.newton
+        },
         ..*liquid
     }
 }

@@ -1,6 +1,5 @@
 //! Sparse LU with faer: the pattern is analysed (COLAMD ordering, elimination tree,
-//! supernodes) once, then refactored numerically in place as often as the Newton
-//! iteration asks.
+//! supernodes) once, then refactored numerically in place.
 
 use faer::dyn_stack::{MemBuffer, MemStack, StackReq};
 use faer::mat::MatMut;
@@ -8,11 +7,7 @@ use faer::sparse::linalg::lu::{factorize_symbolic_lu, LuRef, NumericLu, Symbolic
 use faer::sparse::{SparseColMatRef, SymbolicSparseColMatRef};
 use faer::{Conj, Par};
 
-/// Why a factorization failed: faer found no pivot in a column (the matrix is
-/// structurally or numerically singular there), or ran out of memory.
-#[derive(Clone, Debug, PartialEq, thiserror::Error)]
-#[error("sparse LU failed: {0}")]
-pub struct LuFailure(pub String);
+use super::FactorizationFailure;
 
 /// A symbolic analysis, its numeric factors and the scratch both need.
 pub(crate) struct SparseLu {
@@ -28,26 +23,30 @@ impl SparseLu {
     pub(crate) fn new(
         pattern: SymbolicSparseColMatRef<'_, usize>,
         par: Par,
-    ) -> Result<SparseLu, LuFailure> {
+    ) -> Result<SparseLu, FactorizationFailure> {
         let symbolic = factorize_symbolic_lu(pattern, Default::default())
-            .map_err(|e| LuFailure(format!("{e:?}")))?;
+            .map_err(|e| FactorizationFailure(format!("LU: {e:?}")))?;
         let req = StackReq::any_of(&[
             symbolic.factorize_numeric_lu_scratch::<f64>(par, Default::default()),
             symbolic.solve_in_place_scratch::<f64>(1, par),
         ]);
-        let scratch = MemBuffer::try_new(req).map_err(|e| LuFailure(format!("{e:?}")))?;
+        let scratch =
+            MemBuffer::try_new(req).map_err(|e| FactorizationFailure(format!("LU: {e:?}")))?;
         Ok(SparseLu { symbolic, numeric: NumericLu::new(), scratch, par, factored: false })
     }
 
     /// Numeric LU of `mat`, which must have the analysed pattern. The factors' storage
     /// is reused; faer's simplicial path then allocates nothing, its supernodal path
     /// (large fill-heavy matrices) a few small work vectors per factorization.
-    pub(crate) fn factor(&mut self, mat: SparseColMatRef<'_, usize, f64>) -> Result<(), LuFailure> {
+    pub(crate) fn factor(
+        &mut self,
+        mat: SparseColMatRef<'_, usize, f64>,
+    ) -> Result<(), FactorizationFailure> {
         self.factored = false;
         let stack = MemStack::new(&mut self.scratch);
         self.symbolic
             .factorize_numeric_lu(&mut self.numeric, mat, self.par, stack, Default::default())
-            .map_err(|e| LuFailure(format!("{e:?}")))?;
+            .map_err(|e| FactorizationFailure(format!("LU: {e:?}")))?;
         self.factored = true;
         Ok(())
     }

@@ -1,0 +1,102 @@
+//! The Newton matrix's factorization: a sparse LU of the exact matrix, or an LDLᵀ of
+//! its symmetric part ([`LinearSolver`]). Both analyse the pattern once and refactor
+//! numerically in place as often as the Newton iteration asks.
+
+mod ldlt;
+mod lu;
+
+use faer::sparse::{SparseColMatRef, SymbolicSparseColMatRef};
+use faer::Par;
+
+use ldlt::SymmetricLdlt;
+use lu::SparseLu;
+
+/// How the Newton matrix A = M + γ'D + β'K (+ constraint blocks) is factored.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum LinearSolver {
+    /// Sparse LU of A (faer, COLAMD ordering, partial pivoting): exact Newton for any
+    /// system, constrained ones included. The default.
+    #[default]
+    Lu,
+    /// Sparse LDLᵀ (faer, AMD ordering, no pivoting) of the symmetric part
+    /// (A + Aᵀ)/2, for unconstrained systems whose Newton matrix is nearly symmetric
+    /// and positive definite (a finite-element body: M dominates the low modes, the
+    /// stiffness the high ones). The iteration is then a modified Newton whose rate is
+    /// the relative size of the skew part (friction, Coriolis, the velocity terms'
+    /// position derivatives); the converged step is the same to the tolerance. A
+    /// symmetric ordering fills far less than COLAMD's column ordering of the
+    /// unsymmetric LU: on the 1,260-unknown truck liquid the factorization costs a
+    /// quarter (docs/performance.md).
+    SymmetricLdlt,
+}
+
+/// Why a factorization failed: no pivot in a column (the matrix is structurally or
+/// numerically singular there; for LDLᵀ, also a zero pivot of an indefinite matrix),
+/// the pattern did not suit the solver, or memory ran out.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[error("sparse factorization failed: {0}")]
+pub struct FactorizationFailure(pub String);
+
+/// The numeric factors of one factorization, to put back later (see
+/// [`crate::StepMatrix`]).
+#[derive(Clone, Debug)]
+pub(crate) enum Factors {
+    Lu(Box<faer::sparse::linalg::lu::NumericLu<usize, f64>>),
+    Ldlt(Vec<f64>),
+}
+
+/// The solver [`LinearSolver`] chose, with its analysis and scratch.
+pub(crate) enum Factorization {
+    Lu(SparseLu),
+    Ldlt(SymmetricLdlt),
+}
+
+impl Factorization {
+    /// Analyses `pattern` for `solver`.
+    pub(crate) fn new(
+        solver: LinearSolver,
+        pattern: SymbolicSparseColMatRef<'_, usize>,
+        par: Par,
+    ) -> Result<Factorization, FactorizationFailure> {
+        Ok(match solver {
+            LinearSolver::Lu => Factorization::Lu(SparseLu::new(pattern, par)?),
+            LinearSolver::SymmetricLdlt => Factorization::Ldlt(SymmetricLdlt::new(pattern, par)?),
+        })
+    }
+
+    /// Factors `mat`, which must have the analysed pattern.
+    pub(crate) fn factor(
+        &mut self,
+        mat: SparseColMatRef<'_, usize, f64>,
+    ) -> Result<(), FactorizationFailure> {
+        match self {
+            Factorization::Lu(f) => f.factor(mat),
+            Factorization::Ldlt(f) => f.factor(mat),
+        }
+    }
+
+    /// Solves A x = rhs in place with the last factorization.
+    pub(crate) fn solve(&mut self, rhs: &mut [f64]) {
+        match self {
+            Factorization::Lu(f) => f.solve(rhs),
+            Factorization::Ldlt(f) => f.solve(rhs),
+        }
+    }
+
+    /// A copy of the numeric factors (None before a successful factorization).
+    pub(crate) fn factors(&self) -> Option<Factors> {
+        match self {
+            Factorization::Lu(f) => f.numeric().map(|n| Factors::Lu(Box::new(n))),
+            Factorization::Ldlt(f) => f.values().map(|v| Factors::Ldlt(v.to_vec())),
+        }
+    }
+
+    /// Puts back factors from [`Factorization::factors`] of this same analysis.
+    pub(crate) fn set_factors(&mut self, factors: Factors) {
+        match (self, factors) {
+            (Factorization::Lu(f), Factors::Lu(n)) => f.set_numeric(*n),
+            (Factorization::Ldlt(f), Factors::Ldlt(v)) => f.set_values(v),
+            _ => debug_assert!(false, "factors of the other solver"),
+        }
+    }
+}

@@ -1,0 +1,82 @@
+//! The Newton matrix factored as the LDLᵀ of its symmetric part
+//! ([`LinearSolver::SymmetricLdlt`]) where the liquid's matrix is symmetric but for
+//! small terms, and fluid.fmu's choice between it and the exact LU.
+
+mod liquid_common;
+
+use dynamics::{GeneralizedAlpha, LinearSolver, Params, State, Stats};
+use fluid::ancf_fidelity::{AncfLiquid, AncfSetup};
+use fluid::liquid::{ContactParams, LiquidParams, TankMotion};
+use fluid::tank::TankShape;
+use liquid_common::{box_body, hydrostatic};
+use nalgebra::Vector3;
+
+const STEP: f64 = 0.01;
+
+/// The 4 × 1 × 2 box half full, walls exact, hit by a 0.3 g lateral step for 0.3 s:
+/// the lateral centre of mass at each step and the statistics.
+fn lateral_step(linear_solver: LinearSolver) -> (Vec<f64>, Stats) {
+    let mut body = box_body(0.5, [4, 1, 2], LiquidParams::default());
+    let (q, _) = hydrostatic(&mut body);
+    body.set_motion(TankMotion {
+        acceleration: Vector3::new(0.3 * 9.81, 0.0, 0.0),
+        ..TankMotion::default()
+    });
+    let params = Params { h: STEP, reuse_jacobian: false, linear_solver, ..Params::default() };
+    let mut integrator = GeneralizedAlpha::new(&body, params).unwrap();
+    let mut state = State::for_system(&body, 0.0, &q, &vec![0.0; q.len()]).unwrap();
+    integrator.initialize(&mut body, &mut state).unwrap();
+    let com = (1..=30)
+        .map(|k| {
+            integrator.integrate_to(&mut body, &mut state, k as f64 * STEP).unwrap();
+            body.observe(&state.q, &state.v).unwrap().centre_of_mass.x
+        })
+        .collect();
+    (com, integrator.stats())
+}
+
+/// The viscous and velocity-penalty terms' position derivatives are the small skew
+/// part here. Measured: 113 Newton iterations and 36 factorizations against the LU's
+/// 116 and 35; the centre of mass within 1.9e-9 m of the LU run's, 3.7e-8 of its
+/// 51 mm excursion (the Newton tolerance is 1e-8 of the coordinates).
+#[test]
+fn the_symmetric_part_moves_the_box_liquid_as_the_lu_does() {
+    let (lu, lu_stats) = lateral_step(LinearSolver::Lu);
+    let (ldlt, ldlt_stats) = lateral_step(LinearSolver::SymmetricLdlt);
+    eprintln!("LU {lu_stats:?}\nLDLT {ldlt_stats:?}");
+    let excursion = lu.iter().map(|x| (x - lu[0]).abs()).fold(0.0, f64::max);
+    let difference = lu.iter().zip(&ldlt).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
+    eprintln!("excursion {excursion:.3e} m, largest difference {difference:.3e} m");
+    assert!(excursion > 0.04, "the liquid moved: {excursion}");
+    assert!(difference < 4e-8 * excursion, "{difference} of {excursion}");
+    let within = |ldlt: u64, lu: u64| 100 * ldlt <= 103 * lu;
+    assert!(within(ldlt_stats.newton_iterations, lu_stats.newton_iterations));
+    assert!(within(ldlt_stats.factorizations, lu_stats.factorizations));
+}
+
+fn solver_of(shape: TankShape, counts: [usize; 3], friction: f64) -> LinearSolver {
+    let setup = AncfSetup {
+        shape,
+        fill: 0.5,
+        counts,
+        params: LiquidParams::default(),
+        contact: ContactParams { friction, ..ContactParams::default() },
+        step: STEP,
+        reuse_jacobian: false,
+        modes: 0,
+    };
+    let liquid = AncfLiquid::settled(setup, TankMotion::default(), 0.0).expect("settled");
+    liquid.integrator_params().linear_solver
+}
+
+/// Friction's dependence on the normal pressure is the one large unsymmetric term:
+/// with it, the exact LU; without (frictionless contact, or a box whose walls are
+/// exact), the symmetric part.
+#[test]
+fn fluid_fmu_factors_the_symmetric_part_only_without_friction() {
+    let tank = TankShape::truck();
+    assert_eq!(solver_of(tank, [2, 2, 1], 0.5), LinearSolver::Lu);
+    assert_eq!(solver_of(tank, [2, 2, 1], 0.0), LinearSolver::SymmetricLdlt);
+    let cube = TankShape::Box { length: 1.0, width: 1.0, height: 2.0 };
+    assert_eq!(solver_of(cube, [2, 1, 1], 0.5), LinearSolver::SymmetricLdlt);
+}
