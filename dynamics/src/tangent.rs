@@ -130,7 +130,11 @@ impl Pattern {
 }
 
 /// Index into the values of entry (row, col) of `symbolic`, if it is in the pattern.
-fn slot_in(symbolic: SymbolicSparseColMatRef<'_, usize>, row: usize, col: usize) -> Option<usize> {
+pub(crate) fn slot_in(
+    symbolic: SymbolicSparseColMatRef<'_, usize>,
+    row: usize,
+    col: usize,
+) -> Option<usize> {
     let ptr = symbolic.col_ptr();
     let (start, end) = (*ptr.get(col)?, *ptr.get(col + 1)?);
     let rows = &symbolic.row_idx()[start..end];

@@ -9,11 +9,8 @@ mod liquid_common;
 use std::time::Instant;
 
 use dynamics::{GeneralizedAlpha, LinearSolver, Params, Pattern, Point, State, System, Tangent};
-use fluid::liquid::{
-    settle, Contact, ContactParams, Dofs, LiquidBody, LiquidParams, SettleParams, TankMesh,
-    TankMotion,
-};
-use liquid_common::{box_body, Lcg};
+use fluid::liquid::{LiquidParams, TankMotion};
+use liquid_common::{box_body, truck_body, Lcg};
 use nalgebra::Vector3;
 
 /// The best of five batches of `calls` calls (the machines are noisy), per call.
@@ -75,15 +72,7 @@ fn force_and_tangent_cost_on_48_elements() {
 #[test]
 #[ignore = "a measurement: run in release"]
 fn newton_matrix_cost_on_the_truck_mesh() {
-    let mesh = TankMesh::new(TankMesh::truck().shape, 0.5, [6, 4, 2]).unwrap();
-    let built = mesh.build().unwrap();
-    let contact_params = ContactParams { reference_gaps: true, ..ContactParams::default() };
-    let contact = Contact::new(&built, mesh.shape, contact_params).unwrap();
-    let dofs = Dofs::from_mask(&vec![false; built.coordinate_count()]);
-    let mut body = LiquidBody::with_contact(built, dofs, LiquidParams::default(), contact).unwrap();
-    let mut q = body.reference_coordinates();
-    settle(&mut body, &mut q, &SettleParams { initial_shift: 1e4, ..SettleParams::default() })
-        .unwrap();
+    let (mut body, q) = truck_body([6, 4, 2]);
     let n = q.len();
     let v = Lcg(5).vector(n, 0.05);
     let state = State::for_system(&body, 0.0, &q, &v).unwrap();

@@ -14,11 +14,8 @@ mod liquid_common;
 
 use dynamics::{Point, System};
 use fluid::liquid::wrench::{generalized_wrench, Wrench};
-use fluid::liquid::{
-    settle, Contact, ContactParams, Dofs, LiquidBody, LiquidParams, SettleParams, TankMesh,
-    TankMotion,
-};
-use liquid_common::{box_body, hydrostatic, Lcg};
+use fluid::liquid::{LiquidBody, LiquidParams, TankMotion};
+use liquid_common::{box_body, hydrostatic, truck_body, Lcg};
 use nalgebra::{UnitQuaternion, Vector3};
 
 /// A tilted, turning, accelerating tank.
@@ -30,19 +27,6 @@ fn violent_motion() -> TankMotion {
         angular_acceleration: Vector3::new(-0.5, 0.3, 0.8),
         ..TankMotion::default()
     }
-}
-
-fn truck_tank_body() -> (LiquidBody, Vec<f64>) {
-    let mesh = TankMesh::new(TankMesh::truck().shape, 0.5, [2, 2, 1]).unwrap();
-    let built = mesh.build().unwrap();
-    let params = ContactParams { reference_gaps: true, ..ContactParams::default() };
-    let contact = Contact::new(&built, mesh.shape, params).unwrap();
-    let dofs = Dofs::from_mask(&vec![false; built.coordinate_count()]);
-    let mut body = LiquidBody::with_contact(built, dofs, LiquidParams::default(), contact).unwrap();
-    let mut q = body.reference_coordinates();
-    let p = SettleParams { initial_shift: 1e4, ..SettleParams::default() };
-    settle(&mut body, &mut q, &p).expect("settles");
-    (body, q)
 }
 
 /// Resultant and moment of the free rows' residual `r` at `q`.
@@ -94,13 +78,13 @@ fn momentum_wrench_is_the_contact_wrench_at_rest_and_internal_forces_are_objecti
     assert!(rest < 5e-12, "{rest}");
     assert!(objectivity_gap(&mut body, &q, 7) < 2e-14);
 
-    let (mut truck, q) = truck_tank_body();
+    let (mut truck, q) = truck_body([2, 2, 1]);
     assert!(objectivity_gap(&mut truck, &q, 11) < 2e-14);
 }
 
 #[test]
 fn coupling_rows_are_the_derivatives_of_wrench_and_residual() {
-    let (mut body, q) = truck_tank_body();
+    let (mut body, q) = truck_body([2, 2, 1]);
     let n = q.len();
     let mut rng = Lcg(3);
     let (v, vdot) = (rng.vector(n, 0.3), rng.vector(n, 2.0));

@@ -11,6 +11,7 @@ use faer::sparse::{SparseColMatRef, SymbolicSparseColMat, SymbolicSparseColMatRe
 use faer::{Conj, Par, Side};
 
 use super::FactorizationFailure;
+use crate::tangent::slot_in;
 
 /// The analysis of the lower triangle and the map from the full matrix into it.
 pub(crate) struct SymmetricLdlt {
@@ -29,12 +30,6 @@ fn failure(e: impl std::fmt::Debug) -> FactorizationFailure {
     FactorizationFailure(format!("LDLT: {e:?}"))
 }
 
-/// Slot of (row, col) in a compressed-column pattern whose row indices are sorted.
-fn slot(pattern: SymbolicSparseColMatRef<'_, usize>, row: usize, col: usize) -> Option<usize> {
-    let start = pattern.col_ptr()[col];
-    pattern.row_idx_of_col_raw(col).binary_search(&row).ok().map(|k| start + k)
-}
-
 impl SymmetricLdlt {
     /// Analyses the lower triangle of `pattern`, which must be structurally symmetric.
     pub(crate) fn new(
@@ -49,7 +44,7 @@ impl SymmetricLdlt {
                 if row < col {
                     continue;
                 }
-                let mirror = slot(pattern, col, row).ok_or_else(|| {
+                let mirror = slot_in(pattern, col, row).ok_or_else(|| {
                     FactorizationFailure(format!(
                         "LDLT needs a structurally symmetric pattern: ({row}, {col}) has no ({col}, {row})"
                     ))

@@ -4,7 +4,8 @@
 use dynamics::{Point, System};
 use fluid::liquid::TankMotion;
 use fluid::liquid::{
-    settle, BoxMesh, LiquidBody, LiquidParams, SettleParams, SettleReport, WallConditions,
+    settle, BoxMesh, Contact, ContactParams, Dofs, LiquidBody, LiquidParams, SettleParams,
+    SettleReport, TankMesh, WallConditions,
 };
 use nalgebra::{DMatrix, UnitQuaternion, Vector3};
 
@@ -20,6 +21,21 @@ pub fn box_block(depth: f64, counts: [usize; 3]) -> BoxMesh {
 
 pub fn box_body(depth: f64, counts: [usize; 3], params: LiquidParams) -> LiquidBody {
     LiquidBody::box_tank(&box_block(depth, counts), params).expect("valid box mesh")
+}
+
+/// The thesis truck tank half full, meshed `counts` to conform to it and held by
+/// contact (as fluid.fmu builds it), settled hydrostatically: the body and its q.
+pub fn truck_body(counts: [usize; 3]) -> (LiquidBody, Vec<f64>) {
+    let mesh = TankMesh::new(TankMesh::truck().shape, 0.5, counts).unwrap();
+    let built = mesh.build().unwrap();
+    let params = ContactParams { reference_gaps: true, ..ContactParams::default() };
+    let contact = Contact::new(&built, mesh.shape, params).unwrap();
+    let dofs = Dofs::from_mask(&vec![false; built.coordinate_count()]);
+    let mut body = LiquidBody::with_contact(built, dofs, LiquidParams::default(), contact).unwrap();
+    let mut q = body.reference_coordinates();
+    let p = SettleParams { initial_shift: 1e4, ..SettleParams::default() };
+    settle(&mut body, &mut q, &p).expect("settles");
+    (body, q)
 }
 
 /// The same block in ANCF/FFR coordinates, the walls as reference conditions.
