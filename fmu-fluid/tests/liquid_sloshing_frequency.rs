@@ -273,3 +273,24 @@ fn an_irrotationality_penalty_lifts_the_circulation_modes_of_the_deep_box() {
     let mass = lifted.mass_fraction / theory_mass_fraction(depth) - 1.0;
     assert!(mass.abs() < 0.04, "effective mass {mass:e}");
 }
+
+/// The irrotationality penalty (`liquid::rotation`) on the ANCF/FFR coordinates with
+/// one volume constraint an element (mean dilatation), whose hydrostatic state is
+/// statically unstable without it (`ffr_refinement_table`): exact walls, depths 0.5 and
+/// 0.2 m. A table for docs/validation.md, not a check: `cargo test --release -p
+/// fmu-fluid --test liquid_sloshing_frequency ffr_rotation_penalty_table -- --ignored
+/// --nocapture`.
+#[test]
+#[ignore = "a study: dense eigen-solves of up to 1,800 coordinates"]
+fn ffr_rotation_penalty_table() {
+    let meshes = [[4, 1, 2], [8, 1, 4], [16, 1, 8]];
+    let loose = [f64::INFINITY; 3];
+    for rotation_penalty in [0.0, 3e3, 1e4, 3e4] {
+        let pressure = PressureSpace::Constant;
+        let p = LiquidParams { pressure, rotation_penalty, ..LiquidParams::default() };
+        eprintln!("rotation penalty {rotation_penalty:e} Pa");
+        for depth in [0.5, 0.2] {
+            study_with(depth, &meshes, &loose, Coordinates::Ffr(WallConditions::Exact), p);
+        }
+    }
+}
