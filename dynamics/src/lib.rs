@@ -3,8 +3,10 @@
 //! Implicit generalized-alpha (Chung & Hulbert 1993; Arnold & Brüls 2007 for
 //! constraints, index 3 with the scaling of Bottasso et al. 2008) of
 //! M(q) v̇ + C_qᵀλ = Q(t, q, v), C(q, t) = 0: Newton on the increment with a sparse LU
-//! (faer) analysed once and refactored only when the contraction rate degrades, and
-//! step rejection with halving inside a communication step. Models implement
+//! (or the LDLᵀ of the matrix's symmetric part, [`LinearSolver`]; faer) analysed once
+//! and refactored only when the contraction rate degrades, its kept-matrix iterations
+//! optionally Anderson-accelerated, and step rejection with halving inside a
+//! communication step. Models implement
 //! [`System`]; two systems joined at a port are again one ([`Coupled`]).
 
 mod alpha;

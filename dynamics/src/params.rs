@@ -44,9 +44,8 @@ pub struct NewtonParams {
     /// more than quadratic Newton from a good predictor needs.
     pub easy_iterations: u32,
     /// Increments of the current matrix that Anderson acceleration combines (at most
-    /// [`crate::anderson::MAX_DEPTH`]); 0 (default): plain modified Newton. It pays
-    /// where a kept matrix is slow to converge and a factorization costs many
-    /// residuals; unconstrained systems only.
+    /// 8); 0 (default): plain modified Newton. It pays where a kept matrix is slow to
+    /// converge and a factorization costs many residuals; unconstrained systems only.
     pub anderson_depth: usize,
     /// Steps that start from a fresh matrix, at most, after a kept one had to be
     /// replaced within its step (doubling from 1 with each failure in a row, see
