@@ -173,8 +173,9 @@ mod tests {
     #[test]
     fn anderson_solves_a_linear_problem_in_dimension_plus_one_increments() {
         let (plain, accelerated) = (iterate(0, 5), iterate(3, 5));
-        assert!(plain > 1e-2, "plain iteration after 5: {plain:e}");
-        assert!(accelerated < 1e-13, "accelerated after 5: {accelerated:e}");
+        // Measured: 0.44 plain, 7.6e-17 accelerated.
+        assert!(plain > 0.4, "plain iteration after 5: {plain:e}");
+        assert!(accelerated < 1e-15, "accelerated after 5: {accelerated:e}");
     }
 
     #[test]

@@ -84,7 +84,7 @@ impl GeneralizedAlpha {
         for (x, d) in w.rhs[nq..].iter_mut().zip(&self.drift.mid) {
             *x = -d;
         }
-        self.lu.solve(&mut w.rhs);
+        self.linear.solve(&mut w.rhs);
         for (v, d) in w.v.iter_mut().zip(&w.rhs[..nq]) {
             *v += d;
         }
@@ -100,7 +100,7 @@ impl GeneralizedAlpha {
         for (x, g) in w.rhs[nq..].iter_mut().zip(&self.drift.mid) {
             *x = -g;
         }
-        self.lu.solve(&mut w.rhs);
+        self.linear.solve(&mut w.rhs);
     }
 
     /// max |dC/dt| at the state (NaN if the model fails to evaluate).

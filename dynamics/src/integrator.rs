@@ -19,12 +19,12 @@ use crate::tangent::{Pattern, Tangent};
 const SLIVER: f64 = 0.1;
 
 /// Implicit generalized-alpha integrator of one [`System`]: owns the sparse pattern,
-/// the LU factors and every scratch buffer; the [`State`] is the caller's.
+/// the factors of its Newton matrix and every scratch buffer; the [`State`] is the caller's.
 pub struct GeneralizedAlpha {
     pub(crate) params: Params,
     pub(crate) coef: AlphaCoefficients,
     pub(crate) jac: Tangent,
-    pub(crate) lu: Factorization,
+    pub(crate) linear: Factorization,
     pub(crate) fd: FiniteDiff,
     pub(crate) work: Work,
     pub(crate) anderson: Anderson,
@@ -73,14 +73,14 @@ impl GeneralizedAlpha {
                 "Anderson acceleration is for unconstrained systems; this one has {n_c} constraints"
             )));
         }
-        let lu = Factorization::new(params.linear_solver, jac.symbolic(), params.par())
+        let linear = Factorization::new(params.linear_solver, jac.symbolic(), params.par())
             .map_err(|e| Error::Setup(e.to_string()))?;
         let z = |n| vec![0.0; n];
         Ok(GeneralizedAlpha {
             params,
             coef: AlphaCoefficients::from_rho_inf(params.rho_inf),
             jac,
-            lu,
+            linear,
             fd: FiniteDiff::new(n_q, n_c),
             work: Work::new(n_q, n_c),
             anderson: Anderson::new(n_q, params.newton.anderson_depth),
@@ -144,13 +144,13 @@ impl GeneralizedAlpha {
     /// there is none pending).
     pub fn step_matrix(&self) -> Option<StepMatrix> {
         let h = self.prepared_h?;
-        Some(StepMatrix { factors: self.lu.factors()?, diag: self.work.diag.clone(), h })
+        Some(StepMatrix { factors: self.linear.factors()?, diag: self.work.diag.clone(), h })
     }
 
     /// Makes `m` (from [`GeneralizedAlpha::step_matrix`] of an integrator of the same
     /// system) the matrix the next step of its size starts with.
     pub fn set_step_matrix(&mut self, m: StepMatrix) {
-        self.lu.set_factors(m.factors);
+        self.linear.set_factors(m.factors);
         self.work.diag = m.diag;
         (self.factor_h, self.prepared_h) = (Some(m.h), Some(m.h));
     }

@@ -173,7 +173,7 @@ impl GeneralizedAlpha {
         self.stats.factorizations += 1;
         self.anderson.clear();
         (self.factor_h, self.prepared_h) = (None, None);
-        self.lu.factor(self.jac.matrix()).map_err(Failure::from)?;
+        self.linear.factor(self.jac.matrix()).map_err(Failure::from)?;
         self.jac.diagonal(&mut self.work.diag);
         Ok(())
     }
@@ -288,7 +288,7 @@ impl GeneralizedAlpha {
         for (x, c) in w.rhs[nq..].iter_mut().zip(&w.c) {
             *x = -c;
         }
-        self.lu.solve(&mut w.rhs);
+        self.linear.solve(&mut w.rhs);
         if !w.rhs.iter().all(|x| x.is_finite()) {
             return Err(Failure::NonFinite);
         }

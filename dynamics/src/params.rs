@@ -106,7 +106,7 @@ pub struct Params {
     /// rejection the hard spot has usually passed after a few steps; growing at once
     /// would bounce straight back into it.
     pub grow_after: u32,
-    /// Keep the LU factorization across steps while Newton contracts fast. Default
+    /// Keep the factorization across steps while Newton contracts fast. Default
     /// true. With false every step starts from a fresh Jacobian, so a restored state
     /// replays bit for bit (with reuse it replays to the Newton tolerance).
     pub reuse_jacobian: bool,

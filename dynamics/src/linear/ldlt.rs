@@ -27,7 +27,7 @@ pub(crate) struct SymmetricLdlt {
 }
 
 fn failure(e: impl std::fmt::Debug) -> FactorizationFailure {
-    FactorizationFailure(format!("LDLT: {e:?}"))
+    FactorizationFailure::of("LDLT", e)
 }
 
 impl SymmetricLdlt {
@@ -164,7 +164,8 @@ mod tests {
         let symmetric = (&full + full.transpose()) * 0.5;
         let expected = symmetric.lu().solve(&DVector::from_row_slice(&rhs)).unwrap();
         let error = (DVector::from_row_slice(&x) - expected).amax();
-        assert!(error < 1e-15, "{error:e}");
+        // Measured 5.6e-17: rounding of O(1) values.
+        assert!(error < 2e-16, "{error:e}");
     }
 
     #[test]

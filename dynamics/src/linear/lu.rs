@@ -25,13 +25,12 @@ impl SparseLu {
         par: Par,
     ) -> Result<SparseLu, FactorizationFailure> {
         let symbolic = factorize_symbolic_lu(pattern, Default::default())
-            .map_err(|e| FactorizationFailure(format!("LU: {e:?}")))?;
+            .map_err(|e| FactorizationFailure::of("LU", e))?;
         let req = StackReq::any_of(&[
             symbolic.factorize_numeric_lu_scratch::<f64>(par, Default::default()),
             symbolic.solve_in_place_scratch::<f64>(1, par),
         ]);
-        let scratch =
-            MemBuffer::try_new(req).map_err(|e| FactorizationFailure(format!("LU: {e:?}")))?;
+        let scratch = MemBuffer::try_new(req).map_err(|e| FactorizationFailure::of("LU", e))?;
         Ok(SparseLu { symbolic, numeric: NumericLu::new(), scratch, par, factored: false })
     }
 
@@ -46,7 +45,7 @@ impl SparseLu {
         let stack = MemStack::new(&mut self.scratch);
         self.symbolic
             .factorize_numeric_lu(&mut self.numeric, mat, self.par, stack, Default::default())
-            .map_err(|e| FactorizationFailure(format!("LU: {e:?}")))?;
+            .map_err(|e| FactorizationFailure::of("LU", e))?;
         self.factored = true;
         Ok(())
     }

@@ -26,7 +26,7 @@ pub enum LinearSolver {
     /// position derivatives); the converged step is the same to the tolerance. A
     /// symmetric ordering fills far less than COLAMD's column ordering of the
     /// unsymmetric LU: on the 1,260-unknown truck liquid the factorization costs a
-    /// quarter (docs/performance.md).
+    /// quarter to a third (docs/performance.md).
     SymmetricLdlt,
 }
 
@@ -36,6 +36,13 @@ pub enum LinearSolver {
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 #[error("sparse factorization failed: {0}")]
 pub struct FactorizationFailure(pub String);
+
+impl FactorizationFailure {
+    /// faer's error `e` in the factorization `which` ("LU", "LDLT").
+    fn of(which: &str, e: impl std::fmt::Debug) -> FactorizationFailure {
+        FactorizationFailure(format!("{which}: {e:?}"))
+    }
+}
 
 /// The numeric factors of one factorization, to put back later (see
 /// [`crate::StepMatrix`]).
