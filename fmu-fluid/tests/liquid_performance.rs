@@ -80,6 +80,8 @@ fn newton_matrix_cost_on_the_truck_mesh() {
     body.pattern(&mut pattern);
     let mut jac = Tangent::new(pattern);
     let x = Point { q: &q, v: &v, vdot: &vec![0.0; n], lambda: &[] };
+    let mut r = vec![0.0; n];
+    let residual = seconds_per_call(200, || body.residual(0.0, &x, &mut r).unwrap());
     let tangent = seconds_per_call(10, || {
         body.tangent(0.0, &x, &mut jac).unwrap();
     });
@@ -90,8 +92,9 @@ fn newton_matrix_cost_on_the_truck_mesh() {
     };
     let (lu, ldlt) = (with(LinearSolver::Lu), with(LinearSolver::SymmetricLdlt));
     eprintln!(
-        "truck mesh, {n} coordinates: tangent {:.2} ms; tangent + LU {:.2} ms (LU {:.2} ms); \
+        "truck mesh, {n} coordinates: residual {:.3} ms; tangent {:.2} ms; tangent + LU {:.2} ms (LU {:.2} ms); \
          tangent + LDLT of the symmetric part {:.2} ms (LDLT {:.2} ms); LU / LDLT {:.2}",
+        residual * 1e3,
         tangent * 1e3,
         lu * 1e3,
         (lu - tangent) * 1e3,

@@ -8,6 +8,7 @@ use nalgebra::{Matrix3, SMatrix, Vector3};
 
 use super::error::AncfError;
 use super::geometry::{coordinate_matrix, interpolate, ElementCoordinates, ReferenceElement};
+use super::lanes::{self, PointChunk, LANES};
 use super::shape::{shape_values_and_gradients, ShapeGradients, ShapeValues, SHAPE_COUNT};
 use crate::quadrature::{GaussLegendre, MAX_GAUSS_POINTS};
 
@@ -36,6 +37,8 @@ pub struct QuadraturePoint {
 pub struct ElementQuadrature {
     points_per_direction: usize,
     points: Vec<QuadraturePoint>,
+    /// The same points' gradients and weights, [`LANES`] at a time.
+    chunks: Vec<PointChunk>,
 }
 
 impl ElementQuadrature {
@@ -56,7 +59,8 @@ impl ElementQuadrature {
                 }
             }
         }
-        Ok(Self { points_per_direction: n, points })
+        let chunks = pack(&points);
+        Ok(Self { points_per_direction: n, points, chunks })
     }
 
     /// Gauss points per direction n.
@@ -67,6 +71,11 @@ impl ElementQuadrature {
     /// The n³ cached points.
     pub fn points(&self) -> &[QuadraturePoint] {
         &self.points
+    }
+
+    /// The points packed for the vectorized loops ([`lanes`]), in order.
+    pub fn chunks(&self) -> &[PointChunk] {
+        &self.chunks
     }
 
     /// V0 = ∫ dV0 \[m³\], the reference (curved) volume.
@@ -110,15 +119,20 @@ impl ElementQuadrature {
     /// v = ∫ det J dV0 \[m³\], the current volume (for the incompressibility error
     /// v/V0 − 1). Exact only to the rule's order; the penalty uses the same points.
     pub fn current_volume(&self, e: &ElementCoordinates) -> f64 {
-        (0..self.points.len())
-            .map(|q| self.deformation_gradient(q, e).determinant() * self.points[q].weight)
+        self.chunks
+            .iter()
+            .map(|chunk| {
+                let det = chunk_determinants(chunk, e);
+                det.iter().zip(chunk.weights()).map(|(d, w)| d * w).sum::<f64>()
+            })
             .sum()
     }
 
     /// min over the points of det J \[1\]; ≤ 0 means the element is inverted there.
     pub fn min_det_deformation_gradient(&self, e: &ElementCoordinates) -> f64 {
-        (0..self.points.len())
-            .map(|q| self.deformation_gradient(q, e).determinant())
+        self.chunks
+            .iter()
+            .flat_map(|chunk| chunk_determinants(chunk, e).into_iter().take(chunk.count()))
             .fold(f64::INFINITY, f64::min)
     }
 
@@ -129,6 +143,25 @@ impl ElementQuadrature {
         let j = self.deformation_gradient(q, e);
         cofactor(&j) * self.points[q].gradients.transpose()
     }
+}
+
+/// det J at the lanes of `chunk`.
+fn chunk_determinants(chunk: &PointChunk, e: &ElementCoordinates) -> lanes::Lanes {
+    let f = chunk.gradient_of(e);
+    lanes::determinant(&f, &lanes::cofactor(&f))
+}
+
+/// The points' gradients and weights in chunks of [`LANES`].
+fn pack(points: &[QuadraturePoint]) -> Vec<PointChunk> {
+    points
+        .chunks(LANES)
+        .enumerate()
+        .map(|(c, chunk)| {
+            let gradients: Vec<_> = chunk.iter().map(|p| &p.gradients).collect();
+            let weights: Vec<_> = chunk.iter().map(|p| p.weight).collect();
+            PointChunk::new(c * LANES, &gradients, &weights)
+        })
+        .collect()
 }
 
 /// Shape data and dV0 at one parent point; `straight_weight` = w_ξ w_η w_ζ abc/8 \[m³\].

@@ -10,12 +10,14 @@
 //!   configuration e_o with J_o = ∂X/∂x (Sec. 2.4).
 //! - [`GaussLegendre`]: the rules (shared with the tank, `crate::quadrature`).
 //! - [`ElementQuadrature`]: shape data cached at the Gauss points, volume, M̄, m̂, det J.
+//! - [`lanes`]: the points packed for the vectorized force loops.
 //! - [`kron_apply`], [`kron_vector`]: Kronecker products with M̄ and m̂.
 
 mod element_quadrature;
 mod error;
 pub mod geometry;
 mod kron;
+pub mod lanes;
 pub mod shape;
 #[cfg(test)]
 mod tests;

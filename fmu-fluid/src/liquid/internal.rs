@@ -15,12 +15,14 @@
 //! ([`super::pressure`]). Both are objective (they see F only through J and the spatial L), so
 //! they have no resultant and no moment and do not see the tank's motion.
 
-use nalgebra::{Matrix3, SMatrixViewMut};
+use multiversion::multiversion;
+use nalgebra::Matrix3;
 
 use super::pressure::{PressureSpace, ProjectedPenalty};
 
+use crate::ancf::lanes::{self, LaneMatrix3, Lanes, LANES};
 use crate::ancf::{
-    cofactor, coordinate_matrix, ElementCoordinates, ElementQuadrature, ShapeGradients, SHAPE_COUNT,
+    cofactor, coordinate_matrix, ElementCoordinates, ElementQuadrature, ShapeGradients,
 };
 
 /// Coefficients of the internal forces evaluated at one set of points.
@@ -50,8 +52,6 @@ pub(crate) struct PointKinematics {
     pub det: f64,
     /// J̇ \[1/s\].
     pub det_rate: f64,
-    /// cof F = ∂J/∂F.
-    pub cof: Matrix3<f64>,
     /// F⁻¹.
     pub inv: Matrix3<f64>,
     /// L = Ḟ F⁻¹ \[1/s\].
@@ -76,15 +76,7 @@ impl PointKinematics {
         let inv = cof.transpose() / det;
         let velocity_gradient = f_dot * inv;
         let det_rate = det * velocity_gradient.trace();
-        Ok(PointKinematics { det, det_rate, cof, inv, velocity_gradient })
-    }
-
-    /// σ = 2μ dev(sym L) \[Pa\].
-    #[inline]
-    pub(crate) fn viscous_stress(&self, viscosity: f64) -> Matrix3<f64> {
-        let l = &self.velocity_gradient;
-        let d = (l + l.transpose()) * 0.5;
-        (d - Matrix3::identity() * (d.trace() / 3.0)) * (2.0 * viscosity)
+        Ok(PointKinematics { det, det_rate, inv, velocity_gradient })
     }
 
     /// π = k (J − 1) + c J̇ \[Pa\].
@@ -98,7 +90,10 @@ impl PointKinematics {
 pub type Inverted = (usize, f64);
 
 /// Adds the internal force Q of the element at coordinates `e` and velocities `e_dot`,
-/// integrated over the points of `quadrature`, into `out`.
+/// integrated over the points of `quadrature`, into `out`. The points run
+/// [`LANES`] at a time ([`crate::ancf::lanes`]); the AVX2 clone is taken where the CPU
+/// has it, with the same results to the bit.
+#[multiversion(targets("x86_64+avx2"))]
 pub fn add_element_force(
     c: &InternalCoefficients,
     quadrature: &ElementQuadrature,
@@ -107,18 +102,69 @@ pub fn add_element_force(
     out: &mut ElementCoordinates,
 ) -> Result<(), Inverted> {
     let projected = ProjectedPenalty::new(c, quadrature, e, e_dot)?;
-    let mut q = SMatrixViewMut::<f64, 3, SHAPE_COUNT>::from_slice(out.as_mut_slice());
-    for (p, point) in quadrature.points().iter().enumerate() {
-        let k = PointKinematics::new(e, e_dot, &point.gradients).map_err(|det| (p, det))?;
+    for chunk in quadrature.chunks() {
+        let f = chunk.gradient_of(e);
+        let cof = lanes::cofactor(&f);
+        let det = lanes::determinant(&f, &cof);
+        if let Some(lane) = (0..chunk.count()).find(|&l| det[l].is_nan() || det[l] <= 0.0) {
+            return Err((chunk.first() + lane, det[lane]));
+        }
+        let l = velocity_gradient(&chunk.gradient_of(e_dot), &cof, &det);
         let pi = match &projected {
-            Some(pp) => pp.stress(point),
-            None => k.penalty_stress(c),
+            Some(pp) => std::array::from_fn(|lane| {
+                let point = &quadrature.points()[chunk.first() + lane.min(chunk.count() - 1)];
+                pp.stress(point)
+            }),
+            None => lane_penalty_stress(c, &det, &l),
         };
-        let stress = k.viscous_stress(c.viscosity) + Matrix3::identity() * pi;
-        let t = stress * k.cof * (-point.weight);
-        q.gemm(1.0, &t, &point.gradients.transpose(), 1.0);
+        let stress = lane_stress(c.viscosity, &l, &pi);
+        let mut t = lanes::times(&stress, &cof);
+        for row in t.iter_mut().flatten() {
+            for (v, w) in row.iter_mut().zip(chunk.weights()) {
+                *v *= -w;
+            }
+        }
+        chunk.add_times_gradients_transposed(&t, out);
     }
     Ok(())
+}
+
+/// L = Ḟ F⁻¹ = Ḟ cofᵀ / J at each lane.
+#[inline(always)]
+fn velocity_gradient(f_dot: &LaneMatrix3, cof: &LaneMatrix3, det: &Lanes) -> LaneMatrix3 {
+    let mut l = lanes::times_transposed(f_dot, cof);
+    for row in l.iter_mut().flatten() {
+        for (v, d) in row.iter_mut().zip(det) {
+            *v /= d;
+        }
+    }
+    l
+}
+
+/// π = k (J − 1) + c J̇ at each lane, with J̇ = J tr L.
+#[inline(always)]
+fn lane_penalty_stress(c: &InternalCoefficients, det: &Lanes, l: &LaneMatrix3) -> Lanes {
+    std::array::from_fn(|lane| {
+        let det_rate = det[lane] * (l[0][0][lane] + l[1][1][lane] + l[2][2][lane]);
+        c.bulk_penalty * (det[lane] - 1.0) + c.volume_damping * det_rate
+    })
+}
+
+/// σ + π I = 2μ dev(sym L) + π I at each lane \[Pa\].
+#[inline(always)]
+fn lane_stress(viscosity: f64, l: &LaneMatrix3, pi: &Lanes) -> LaneMatrix3 {
+    let mut s = [[[0.0; LANES]; 3]; 3];
+    for lane in 0..LANES {
+        let third_trace = (l[0][0][lane] + l[1][1][lane] + l[2][2][lane]) / 3.0;
+        for r in 0..3 {
+            for c in 0..3 {
+                let sym = 0.5 * (l[r][c][lane] + l[c][r][lane]);
+                let deviator = if r == c { sym - third_trace } else { sym };
+                s[r][c][lane] = 2.0 * viscosity * deviator + if r == c { pi[lane] } else { 0.0 };
+            }
+        }
+    }
+    s
 }
 
 /// The penalty energy ½ k Σ (J − 1)² dV0 \[J\] of the element (for energy checks).
