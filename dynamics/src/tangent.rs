@@ -284,6 +284,19 @@ impl Tangent {
         self.accumulate_with(first, self.q_off + i, self.q_off + j, value);
     }
 
+    /// The weights of M, D and K (and C_q) the entries are scaled by.
+    pub fn block_weights(&self) -> [f64; 4] {
+        self.weights
+    }
+
+    /// Adds `value` at local (i, j) as it is: an entry already weighted by the caller
+    /// ([`Tangent::block_weights`]), such as an element's w_D D + w_K K formed before
+    /// the scatter. A miss is reported against `block`.
+    #[inline]
+    pub fn add_weighted(&mut self, block: Block, i: usize, j: usize, value: f64) {
+        self.accumulate(block, self.q_off + i, self.q_off + j, value);
+    }
+
     /// Adds a dense element matrix of `block`: `values` column-major,
     /// rows.len() × cols.len(), at local (rows\[a\], cols\[b\]).
     pub fn add_dense(&mut self, block: Block, rows: &[usize], cols: &[usize], values: &[f64]) {

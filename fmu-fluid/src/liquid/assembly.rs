@@ -9,6 +9,20 @@ pub trait BlockSink {
     /// Adds `value` to entry (i, j) of `block`.
     fn add(&mut self, block: Block, i: usize, j: usize, value: f64);
 
+    /// The weights (M, D, K) the sink scales its blocks by, if it sums them into one
+    /// matrix: then an element may add its w_D D + w_K K at once
+    /// ([`BlockSink::add_weighted`]). None (the default): the blocks are kept apart.
+    fn weights(&self) -> Option<[f64; 3]> {
+        None
+    }
+
+    /// Adds `value`, already weighted by [`BlockSink::weights`], to entry (i, j). Only
+    /// a sink with weights receives it; one without takes it as stiffness.
+    fn add_weighted(&mut self, i: usize, j: usize, value: f64) {
+        debug_assert!(self.weights().is_some(), "add_weighted on a sink without weights");
+        self.add(Block::Stiffness, i, j, value);
+    }
+
     /// Adds `values` of M, D and K (in that order) to entry (i, j).
     #[inline]
     fn add_mass_damping_stiffness(&mut self, i: usize, j: usize, values: [f64; 3]) {
@@ -28,6 +42,16 @@ impl BlockSink for Tangent {
     #[inline]
     fn add_mass_damping_stiffness(&mut self, i: usize, j: usize, values: [f64; 3]) {
         Tangent::add_mass_damping_stiffness(self, i, j, values);
+    }
+
+    fn weights(&self) -> Option<[f64; 3]> {
+        let [m, d, k, _] = self.block_weights();
+        Some([m, d, k])
+    }
+
+    #[inline]
+    fn add_weighted(&mut self, i: usize, j: usize, value: f64) {
+        Tangent::add_weighted(self, Block::Stiffness, i, j, value);
     }
 }
 

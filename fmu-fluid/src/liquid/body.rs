@@ -26,7 +26,7 @@ use super::contact::{Contact, ContactSummary};
 use super::error::LiquidError;
 use super::ffr::{FfrBasis, WallConditions};
 use super::internal::{add_element_force, InternalCoefficients};
-use super::internal_tangent::{element_tangent, TangentScratch};
+use super::internal_tangent::{element_tangent, TangentForm, TangentScratch};
 use super::mass::GlobalMass;
 use super::mesh::{BoxMesh, Mesh, NODE_DOFS};
 use super::motion::TankMotion;
@@ -447,6 +447,9 @@ impl LiquidBody {
     pub fn assemble(&mut self, x: &Point, sink: &mut impl BlockSink) -> Result<(), LiquidError> {
         self.load(x)?;
         self.assemble_inertia(sink);
+        self.work.tangent.form = sink.weights().map_or(TangentForm::Separate, |[_, d, k]| {
+            TangentForm::Weighted { damping: d, stiffness: k }
+        });
         for el in 0..self.mesh.element_count() {
             self.element_tangent(el)?;
             self.scatter_element(el, sink);
@@ -501,12 +504,13 @@ impl LiquidBody {
             element_tangent(&pass.coefficients, quad, &w.el_e, &w.el_v, &mut w.tangent)
                 .map_err(|(point, det)| LiquidError::InvertedElement { element: el, point, det })?;
         }
+        let t = &mut w.tangent;
         if let Some(r) = &self.rotation {
-            r.add_stiffness(self.mesh.class_of(el), &mut w.tangent.stiffness);
+            let scale = t.form.weights().map_or(1.0, |(wk, _)| wk);
+            r.add_stiffness(self.mesh.class_of(el), scale, &mut t.stiffness);
         }
         if let Some(c) = &self.contact {
-            let t = &mut w.tangent;
-            c.add_element_tangent(el, &w.el_e, &w.el_v, &mut t.stiffness, &mut t.damping);
+            c.add_element_tangent(el, &w.el_e, &w.el_v, t.form, &mut t.stiffness, &mut t.damping);
         }
         Ok(())
     }
@@ -517,10 +521,16 @@ impl LiquidBody {
             return;
         }
         let map = &self.element_free[el];
-        let (k, d) = (&self.work.tangent.stiffness, &self.work.tangent.damping);
+        let t = &self.work.tangent;
+        let (k, d) = (&t.stiffness, &t.damping);
+        let weighted = t.form.weights().is_some();
         for (lj, &fj) in map.iter().enumerate().filter(|(_, &f)| f != FIXED) {
             for (li, &fi) in map.iter().enumerate().filter(|(_, &f)| f != FIXED) {
-                sink.add_mass_damping_stiffness(fi, fj, [0.0, d[(li, lj)], k[(li, lj)]]);
+                if weighted {
+                    sink.add_weighted(fi, fj, k[(li, lj)]);
+                } else {
+                    sink.add_mass_damping_stiffness(fi, fj, [0.0, d[(li, lj)], k[(li, lj)]]);
+                }
             }
         }
     }
@@ -535,6 +545,7 @@ impl LiquidBody {
         mut visit: impl FnMut(&Mesh, usize, faer::MatRef<'_, f64>, faer::MatRef<'_, f64>),
     ) -> Result<(), LiquidError> {
         self.load(x)?;
+        self.work.tangent.form = TangentForm::Separate;
         for el in 0..self.mesh.element_count() {
             self.element_tangent(el)?;
             let t = &self.work.tangent;
@@ -546,16 +557,18 @@ impl LiquidBody {
     /// Bᵀ K B and Bᵀ D B of element `el`, node pair by node pair.
     fn scatter_element_ffr(&self, b: &FfrBasis, el: usize, sink: &mut impl BlockSink) {
         let nodes = self.mesh.element_nodes(el);
-        let (k, d) = (&self.work.tangent.stiffness, &self.work.tangent.damping);
+        let t = &self.work.tangent;
+        let (k, d) = (&t.stiffness, &t.damping);
+        let weighted = t.form.weights().is_some();
         for (li, &ni) in nodes.iter().enumerate() {
             for (lj, &nj) in nodes.iter().enumerate() {
                 let (ri, rj) = (NODE_DOFS * li, NODE_DOFS * lj);
-                b.project_pair(
-                    ni,
-                    nj,
-                    |p, s| k[(ri + p, rj + s)],
-                    |i, j, v| sink.add(Block::Stiffness, i, j, v),
-                );
+                let k_block = |p, s| k[(ri + p, rj + s)];
+                if weighted {
+                    b.project_pair(ni, nj, k_block, |i, j, v| sink.add_weighted(i, j, v));
+                    continue;
+                }
+                b.project_pair(ni, nj, k_block, |i, j, v| sink.add(Block::Stiffness, i, j, v));
                 b.project_pair(
                     ni,
                     nj,

@@ -30,7 +30,9 @@
 //!
 //! Per point everything is a rank-one (or swapped rank-one) term in u, so the sums over
 //! the points are one matrix product U Wᵀ (96 × n by n × 384) and one 32 × 3n product
-//! for the (HHᵀ) ⊗ I3 term, with faer's kernels; nothing allocates.
+//! for the (HHᵀ) ⊗ I3 term, with faer's kernels; nothing allocates. The Newton matrix
+//! needs only w_D D + w_K K ([`TangentForm::Weighted`]): W then has the two weighted
+//! column blocks (plain and swapped), and the product is half as large.
 
 use faer::linalg::matmul::matmul;
 use faer::{Accum, Mat, MatMut, MatRef, Par};
@@ -41,6 +43,33 @@ use super::pressure::{ProjectedPenalty, MAX_MODES};
 use crate::ancf::{ElementCoordinates, ElementQuadrature, COORDINATE_COUNT, SHAPE_COUNT};
 
 const N: usize = COORDINATE_COUNT;
+
+/// What [`element_tangent`] returns.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub enum TangentForm {
+    /// K in `stiffness` and D in `damping` (modal reduction, tests).
+    #[default]
+    Separate,
+    /// w_D D + w_K K in `stiffness`, `damping` left zero: the element's share of the
+    /// Newton matrix, formed for half the products.
+    Weighted {
+        /// w_D.
+        damping: f64,
+        /// w_K.
+        stiffness: f64,
+    },
+}
+
+impl TangentForm {
+    /// The weights (w_K, w_D) a stiffness-like and a damping-like term are summed
+    /// with, and whether they go to one matrix.
+    pub fn weights(self) -> Option<(f64, f64)> {
+        match self {
+            TangentForm::Separate => None,
+            TangentForm::Weighted { damping, stiffness } => Some((stiffness, damping)),
+        }
+    }
+}
 
 /// Scratch of [`element_tangent`] and its outputs, sized for a number of points.
 #[derive(Clone, Debug)]
@@ -58,6 +87,8 @@ pub struct TangentScratch {
     /// H_m and Z_m of a projected penalty, one column a function (module doc).
     projected_h: Mat<f64>,
     projected_z: Mat<f64>,
+    /// What the next [`element_tangent`] calls return.
+    pub form: TangentForm,
 }
 
 impl TangentScratch {
@@ -74,6 +105,7 @@ impl TangentScratch {
             damping: Mat::zeros(N, N),
             projected_h: Mat::zeros(N, MAX_MODES),
             projected_z: Mat::zeros(N, MAX_MODES),
+            form: TangentForm::Separate,
         }
     }
 
@@ -90,7 +122,7 @@ impl TangentScratch {
 }
 
 /// Adds K and D of the element's internal forces (module doc) at `e`, `e_dot` into
-/// `s.stiffness` and `s.damping`.
+/// `s.stiffness` and `s.damping`, or their weighted sum into `s.stiffness` (`s.form`).
 pub fn element_tangent(
     c: &InternalCoefficients,
     quadrature: &ElementQuadrature,
@@ -113,15 +145,20 @@ pub fn element_tangent(
         let at = projected.as_ref().map(|pp| (pp.stress(point), pp.functions(point)));
         fill_point(s, p, c, &k, &h, point.weight, at);
     }
-    let (u, w) = (s.u.as_ref().subcols(0, n), s.w.as_ref().subcols(0, n));
-    matmul(s.products.as_mut(), Accum::Replace, u, w.transpose(), 1.0, Par::Seq);
+    let blocks = if s.form.weights().is_some() { 2 } else { 4 };
+    let (u, w) = (s.u.as_ref().subcols(0, n), s.w.as_ref().subrows(0, blocks * N).subcols(0, n));
+    let products = s.products.as_mut().subcols_mut(0, blocks * N);
+    matmul(products, Accum::Replace, u, w.transpose(), 1.0, Par::Seq);
     let prod = s.products.as_ref();
     add_plain_and_swapped(s.stiffness.as_mut(), prod.subcols(0, N), prod.subcols(N, N));
-    add_plain_and_swapped(s.damping.as_mut(), prod.subcols(2 * N, N), prod.subcols(3 * N, N));
+    if blocks == 4 {
+        add_plain_and_swapped(s.damping.as_mut(), prod.subcols(2 * N, N), prod.subcols(3 * N, N));
+    }
     if c.viscosity != 0.0 {
         let (h, hg) = (s.h.as_ref().subcols(0, 3 * n), s.hg.as_ref().subcols(0, 3 * n));
         matmul(s.hh.as_mut(), Accum::Replace, h, hg.transpose(), 1.0, Par::Seq);
-        add_kron_identity(s.damping.as_mut(), s.hh.as_ref());
+        let target = if blocks == 4 { &mut s.damping } else { &mut s.stiffness };
+        add_kron_identity(target.as_mut(), s.hh.as_ref());
     }
     if let Some(pp) = &projected {
         add_projected_rank_m(s, c, pp.modes());
@@ -129,8 +166,10 @@ pub fn element_tangent(
     Ok(())
 }
 
-/// K += Σ_m H_m (k H_m + c Z_m)ᵀ and D += c Σ_m H_m H_mᵀ (module doc).
+/// K += Σ_m H_m (k H_m + c Z_m)ᵀ and D += c Σ_m H_m H_mᵀ (module doc), or their
+/// weighted sum into K.
 fn add_projected_rank_m(s: &mut TangentScratch, c: &InternalCoefficients, modes: usize) {
+    let weights = s.form.weights();
     for m in 0..modes {
         for col in 0..N {
             let (h_col, z_col) = (s.projected_h[(col, m)], s.projected_z[(col, m)]);
@@ -138,8 +177,13 @@ fn add_projected_rank_m(s: &mut TangentScratch, c: &InternalCoefficients, modes:
             let d_col = c.volume_damping * h_col;
             for row in 0..N {
                 let h_row = s.projected_h[(row, m)];
-                s.stiffness[(row, col)] += h_row * k_col;
-                s.damping[(row, col)] += h_row * d_col;
+                match weights {
+                    None => {
+                        s.stiffness[(row, col)] += h_row * k_col;
+                        s.damping[(row, col)] += h_row * d_col;
+                    }
+                    Some((wk, wd)) => s.stiffness[(row, col)] += h_row * (wk * k_col + wd * d_col),
+                }
             }
         }
     }
@@ -172,6 +216,8 @@ fn fill_point(
         }
     };
     let beta = -pi * w * j;
+    let weights = s.form.weights();
+    let viscous = weights.map_or(gamma, |(_, wd)| wd * gamma);
     for i in 0..SHAPE_COUNT {
         let hi = h.fixed_view::<1, 3>(i, 0).transpose();
         let zi = m * hi;
@@ -179,12 +225,21 @@ fn fill_point(
             let row = 3 * i + a;
             let ui = hi[a];
             s.u[(row, p)] = ui;
-            s.w[(row, p)] = coef_u * ui + coef_z * zi[a];
-            s.w[(N + row, p)] = beta * ui;
-            s.w[(2 * N + row, p)] = delta * ui;
-            s.w[(3 * N + row, p)] = gamma * ui;
+            let k_plain = coef_u * ui + coef_z * zi[a];
+            match weights {
+                None => {
+                    s.w[(row, p)] = k_plain;
+                    s.w[(N + row, p)] = beta * ui;
+                    s.w[(2 * N + row, p)] = delta * ui;
+                    s.w[(3 * N + row, p)] = gamma * ui;
+                }
+                Some((wk, wd)) => {
+                    s.w[(row, p)] = wk * k_plain + wd * delta * ui;
+                    s.w[(N + row, p)] = (wk * beta + wd * gamma) * ui;
+                }
+            }
             s.h[(i, 3 * p + a)] = ui;
-            s.hg[(i, 3 * p + a)] = gamma * ui;
+            s.hg[(i, 3 * p + a)] = viscous * ui;
             if let Some((_, phi)) = &projected {
                 for (m, f) in phi.iter().enumerate().filter(|(_, f)| **f != 0.0) {
                     s.projected_h[(row, m)] += w * f * j * ui;

@@ -66,8 +66,8 @@ impl RotationPenalty {
     }
 
     /// Adds k_r R of class `class` to the element stiffness `k`.
-    pub fn add_stiffness(&self, class: usize, k: &mut Mat<f64>) {
-        *k += &self.matrices[class];
+    pub fn add_stiffness(&self, class: usize, scale: f64, k: &mut Mat<f64>) {
+        *k += &self.matrices[class] * faer::Scale(scale);
     }
 }
 

@@ -24,6 +24,7 @@ use super::surface::{contact_points, ContactPoint};
 use crate::ancf::geometry::interpolate;
 use crate::ancf::{ElementCoordinates, ShapeValues, SHAPE_COUNT};
 use crate::liquid::error::LiquidError;
+use crate::liquid::internal_tangent::TangentForm;
 use crate::liquid::mesh::Mesh;
 use crate::liquid::wrench::Wrench;
 use crate::tank::TankShape;
@@ -135,6 +136,7 @@ impl Contact {
         el: usize,
         e: &ElementCoordinates,
         e_dot: &ElementCoordinates,
+        form: TangentForm,
         stiffness: &mut Mat<f64>,
         damping: &mut Mat<f64>,
     ) {
@@ -146,8 +148,17 @@ impl Contact {
             let v = interpolate(e_dot, &p.values);
             let (_, jac) = self.law.traction_jacobian(&r, &v, p.gap);
             let jac = jac * -p.weight;
-            add_kron(&p.values, &jac.fixed_columns::<3>(0).into_owned(), stiffness);
-            add_kron(&p.values, &jac.fixed_columns::<3>(3).into_owned(), damping);
+            let (of_position, of_velocity) =
+                (jac.fixed_columns::<3>(0).into_owned(), jac.fixed_columns::<3>(3).into_owned());
+            match form.weights() {
+                None => {
+                    add_kron(&p.values, &of_position, stiffness);
+                    add_kron(&p.values, &of_velocity, damping);
+                }
+                Some((wk, wd)) => {
+                    add_kron(&p.values, &(of_position * wk + of_velocity * wd), stiffness)
+                }
+            }
         }
     }
 
