@@ -63,9 +63,10 @@ impl GeneralizedAlpha {
         let mut pattern = Pattern::new(n_q, n_c);
         sys.pattern(&mut pattern);
         let jac = Tangent::new(pattern);
-        if params.linear_solver == LinearSolver::SymmetricLdlt && n_c > 0 {
+        if params.linear_solver != LinearSolver::Lu && n_c > 0 {
             return Err(Error::Setup(format!(
-                "the symmetric LDLT solver is for unconstrained systems; this one has {n_c} constraints"
+                "the {:?} solver is for unconstrained systems; this one has {n_c} constraints",
+                params.linear_solver
             )));
         }
         if params.newton.anderson_depth > 0 && n_c > 0 {

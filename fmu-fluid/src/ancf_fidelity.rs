@@ -145,16 +145,20 @@ impl AncfSetup {
     /// The Newton matrix's factorization: the LDLᵀ of its symmetric part when the
     /// matrix is symmetric but for small terms (a box with exact walls, or
     /// frictionless contact: measured, the same iterations as the LU on the truck
-    /// lane change, at 0.7 of its wall time), the exact LU otherwise. Friction's
-    /// dependence on the normal pressure is unsymmetric and as large as μ times the
-    /// contact stiffness: with it, the symmetric part doubles the factorizations.
+    /// lane change, at 0.7 of its wall time), the exact matrix's block-tridiagonal LU
+    /// otherwise. Friction's dependence on the normal pressure is unsymmetric and as
+    /// large as μ times the contact stiffness: with it, the symmetric part doubles the
+    /// factorizations. The block LU gives the sparse LU's iterates to rounding (the
+    /// same counts on the lane change) at about 0.8 of its wall time, since it keeps
+    /// the fill within neighbouring levels of the mesh (docs/performance.md). The
+    /// modal liquid's small dense matrix keeps the sparse LU.
     fn linear_solver(&self) -> LinearSolver {
         let frictionless =
             matches!(self.shape, TankShape::Box { .. }) || self.contact.friction == 0.0;
-        if frictionless && self.modes == 0 {
-            LinearSolver::SymmetricLdlt
-        } else {
-            LinearSolver::Lu
+        match (self.modes, frictionless) {
+            (0, true) => LinearSolver::SymmetricLdlt,
+            (0, false) => LinearSolver::BlockTridiagonal,
+            _ => LinearSolver::Lu,
         }
     }
 

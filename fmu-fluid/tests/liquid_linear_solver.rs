@@ -1,6 +1,7 @@
 //! The Newton matrix factored as the LDLᵀ of its symmetric part
 //! ([`LinearSolver::SymmetricLdlt`]) where the liquid's matrix is symmetric but for
-//! small terms, and fluid.fmu's choice between it and the exact LU.
+//! small terms, the exact matrix by blocks ([`LinearSolver::BlockTridiagonal`]) where
+//! friction makes it unsymmetric, and fluid.fmu's choice between them.
 
 mod liquid_common;
 
@@ -8,7 +9,7 @@ use dynamics::{GeneralizedAlpha, LinearSolver, Params, State, Stats};
 use fluid::ancf_fidelity::{AncfLiquid, AncfSetup, Coordinates};
 use fluid::liquid::{ContactParams, LiquidParams, TankMotion};
 use fluid::tank::TankShape;
-use liquid_common::{box_body, hydrostatic};
+use liquid_common::{box_body, hydrostatic, truck_body};
 use nalgebra::Vector3;
 
 const STEP: f64 = 0.01;
@@ -18,6 +19,16 @@ const STEP: f64 = 0.01;
 fn lateral_step(linear_solver: LinearSolver) -> (Vec<f64>, Stats) {
     let mut body = box_body(0.5, [4, 1, 2], LiquidParams::default());
     let (q, _) = hydrostatic(&mut body);
+    step_response(body, q, linear_solver)
+}
+
+/// `body` at rest at `q`, hit by a 0.3 g lateral step for 0.3 s: the lateral centre of
+/// mass at each step and the statistics.
+fn step_response(
+    mut body: fluid::liquid::LiquidBody,
+    q: Vec<f64>,
+    linear_solver: LinearSolver,
+) -> (Vec<f64>, Stats) {
     body.set_motion(TankMotion {
         acceleration: Vector3::new(0.3 * 9.81, 0.0, 0.0),
         ..TankMotion::default()
@@ -54,6 +65,29 @@ fn the_symmetric_part_moves_the_box_liquid_as_the_lu_does() {
     assert!(within(ldlt_stats.factorizations, lu_stats.factorizations));
 }
 
+/// The truck tank (contact with friction, μ = 0.5) under the same step: the block LU
+/// solves the exact matrix, so Newton takes the sparse LU's iterates to rounding.
+/// Measured: the same iteration and factorization counts; the centre of mass within
+/// 1.4e-14 of the excursion (9.3e-16 m of 67 mm; the bound leaves rounding room
+/// for CPUs whose products fuse multiply-adds).
+#[test]
+fn the_block_lu_moves_the_truck_liquid_as_the_sparse_lu_does() {
+    let run = |solver| {
+        let (body, q) = truck_body([2, 2, 1]);
+        step_response(body, q, solver)
+    };
+    let (lu, lu_stats) = run(LinearSolver::Lu);
+    let (blocks, block_stats) = run(LinearSolver::BlockTridiagonal);
+    eprintln!("LU {lu_stats:?}\nblocks {block_stats:?}");
+    let excursion = lu.iter().map(|x| (x - lu[0]).abs()).fold(0.0, f64::max);
+    let difference = lu.iter().zip(&blocks).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
+    eprintln!("excursion {excursion:.3e} m, largest difference {difference:.3e} m");
+    assert!(excursion > 0.01, "the liquid moved: {excursion}");
+    assert!(difference < 1e-13 * excursion, "{difference} of {excursion}");
+    assert_eq!(block_stats.newton_iterations, lu_stats.newton_iterations);
+    assert_eq!(block_stats.factorizations, lu_stats.factorizations);
+}
+
 fn solver_of(shape: TankShape, counts: [usize; 3], friction: f64) -> LinearSolver {
     let setup = AncfSetup {
         coordinates: Coordinates::Ancf,
@@ -71,12 +105,12 @@ fn solver_of(shape: TankShape, counts: [usize; 3], friction: f64) -> LinearSolve
 }
 
 /// Friction's dependence on the normal pressure is the one large unsymmetric term:
-/// with it, the exact LU; without (frictionless contact, or a box whose walls are
-/// exact), the symmetric part.
+/// with it, the exact matrix (by blocks); without (frictionless contact, or a box
+/// whose walls are exact), the symmetric part.
 #[test]
 fn fluid_fmu_factors_the_symmetric_part_only_without_friction() {
     let tank = TankShape::truck();
-    assert_eq!(solver_of(tank, [2, 2, 1], 0.5), LinearSolver::Lu);
+    assert_eq!(solver_of(tank, [2, 2, 1], 0.5), LinearSolver::BlockTridiagonal);
     assert_eq!(solver_of(tank, [2, 2, 1], 0.0), LinearSolver::SymmetricLdlt);
     let cube = TankShape::Box { length: 1.0, width: 1.0, height: 2.0 };
     assert_eq!(solver_of(cube, [2, 1, 1], 0.5), LinearSolver::SymmetricLdlt);

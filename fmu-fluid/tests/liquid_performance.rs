@@ -91,15 +91,20 @@ fn newton_matrix_cost_on_the_truck_mesh() {
         seconds_per_call(10, || integrator.prepare_step_matrix(&mut body, &state, 0.01).unwrap())
     };
     let (lu, ldlt) = (with(LinearSolver::Lu), with(LinearSolver::SymmetricLdlt));
+    let blocks = with(LinearSolver::BlockTridiagonal);
     eprintln!(
         "truck mesh, {n} coordinates: residual {:.3} ms; tangent {:.2} ms; tangent + LU {:.2} ms (LU {:.2} ms); \
-         tangent + LDLT of the symmetric part {:.2} ms (LDLT {:.2} ms); LU / LDLT {:.2}",
+         tangent + LDLT of the symmetric part {:.2} ms (LDLT {:.2} ms); LU / LDLT {:.2}; \
+         tangent + block-tridiagonal LU {:.2} ms (blocks {:.2} ms); LU / blocks {:.2}",
         residual * 1e3,
         tangent * 1e3,
         lu * 1e3,
         (lu - tangent) * 1e3,
         ldlt * 1e3,
         (ldlt - tangent) * 1e3,
-        (lu - tangent) / (ldlt - tangent)
+        (lu - tangent) / (ldlt - tangent),
+        blocks * 1e3,
+        (blocks - tangent) * 1e3,
+        (lu - tangent) / (blocks - tangent)
     );
 }

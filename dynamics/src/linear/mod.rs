@@ -1,13 +1,16 @@
-//! The Newton matrix's factorization: a sparse LU of the exact matrix, or an LDLᵀ of
-//! its symmetric part ([`LinearSolver`]). Both analyse the pattern once and refactor
-//! numerically in place as often as the Newton iteration asks.
+//! The Newton matrix's factorization: a sparse LU of the exact matrix, a
+//! block-tridiagonal LU of it, or an LDLᵀ of its symmetric part ([`LinearSolver`]).
+//! Each analyses the pattern once and refactors numerically as often as the Newton
+//! iteration asks.
 
+mod block_tridiagonal;
 mod ldlt;
 mod lu;
 
 use faer::sparse::{SparseColMatRef, SymbolicSparseColMatRef};
 use faer::Par;
 
+use block_tridiagonal::{BlockFactors, BlockTridiagonalLu};
 use ldlt::SymmetricLdlt;
 use lu::SparseLu;
 
@@ -28,6 +31,12 @@ pub enum LinearSolver {
     /// unsymmetric LU: on the 1,260-unknown truck liquid the factorization costs a
     /// quarter to a third (docs/performance.md).
     SymmetricLdlt,
+    /// LU of A by blocks (`linear::block_tridiagonal`): the unknowns in the levels of
+    /// a breadth-first search of the pattern, partial pivoting inside a level only. For
+    /// unconstrained finite-element bodies whose matrix is unsymmetric (friction): on
+    /// a structured mesh the fill stays within neighbouring levels, where faer's LU
+    /// bounds it by AᵀA's (docs/performance.md).
+    BlockTridiagonal,
 }
 
 /// Why a factorization failed: no pivot in a column (the matrix is structurally or
@@ -50,12 +59,14 @@ impl FactorizationFailure {
 pub(crate) enum Factors {
     Lu(Box<faer::sparse::linalg::lu::NumericLu<usize, f64>>),
     Ldlt(Vec<f64>),
+    Blocks(Box<BlockFactors>),
 }
 
 /// The solver [`LinearSolver`] chose, with its analysis and scratch.
 pub(crate) enum Factorization {
     Lu(SparseLu),
     Ldlt(SymmetricLdlt),
+    Blocks(BlockTridiagonalLu),
 }
 
 impl Factorization {
@@ -68,6 +79,9 @@ impl Factorization {
         Ok(match solver {
             LinearSolver::Lu => Factorization::Lu(SparseLu::new(pattern, par)?),
             LinearSolver::SymmetricLdlt => Factorization::Ldlt(SymmetricLdlt::new(pattern, par)?),
+            LinearSolver::BlockTridiagonal => {
+                Factorization::Blocks(BlockTridiagonalLu::new(pattern, par)?)
+            }
         })
     }
 
@@ -79,6 +93,7 @@ impl Factorization {
         match self {
             Factorization::Lu(f) => f.factor(mat),
             Factorization::Ldlt(f) => f.factor(mat),
+            Factorization::Blocks(f) => f.factor(mat),
         }
     }
 
@@ -87,6 +102,7 @@ impl Factorization {
         match self {
             Factorization::Lu(f) => f.solve(rhs),
             Factorization::Ldlt(f) => f.solve(rhs),
+            Factorization::Blocks(f) => f.solve(rhs),
         }
     }
 
@@ -95,6 +111,7 @@ impl Factorization {
         match self {
             Factorization::Lu(f) => f.numeric().map(|n| Factors::Lu(Box::new(n))),
             Factorization::Ldlt(f) => f.values().map(|v| Factors::Ldlt(v.to_vec())),
+            Factorization::Blocks(f) => f.factors().map(|b| Factors::Blocks(Box::new(b))),
         }
     }
 
@@ -103,6 +120,7 @@ impl Factorization {
         match (self, factors) {
             (Factorization::Lu(f), Factors::Lu(n)) => f.set_numeric(*n),
             (Factorization::Ldlt(f), Factors::Ldlt(v)) => f.set_values(v),
+            (Factorization::Blocks(f), Factors::Blocks(b)) => f.set_factors(*b),
             _ => debug_assert!(false, "factors of the other solver"),
         }
     }
