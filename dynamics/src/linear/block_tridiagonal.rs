@@ -292,21 +292,27 @@ fn symmetric_adjacency(pattern: SymbolicSparseColMatRef<'_, usize>) -> Vec<Vec<u
 }
 
 /// Breadth-first levels of each connected component, numbered on from the previous
-/// component's. Each search starts at a pseudo-peripheral unknown (George & Liu: the
-/// search is restarted from the lowest-degree unknown of the last level while that
-/// makes the search deeper) together with its twins, the unknowns whose neighbours
-/// are its own (the coordinates of one node), so that level 0 is a whole node.
+/// component's. The search of a component starts from its far end: from the last
+/// level of a search rooted at a pseudo-peripheral unknown (George & Liu: restarted
+/// from the lowest-degree unknown of the last level while that makes it deeper) and
+/// its twins (the unknowns with its neighbours: the coordinates of one node). On a
+/// long structured mesh that last level is the far end face, so the levels are node
+/// slabs (a search from a corner would give the corner's shells, up to twice as
+/// wide).
 fn levels(adjacency: &[Vec<usize>]) -> Vec<usize> {
     let n = adjacency.len();
     let mut level = vec![usize::MAX; n];
+    let mut scratch = vec![usize::MAX; n];
     let mut next_level = 0;
     for seed in 0..n {
         if level[seed] != usize::MAX {
             continue;
         }
-        let start = peripheral(adjacency, seed);
-        let depth = search(adjacency, &twins(adjacency, start), &mut level, next_level);
-        next_level += depth;
+        let corner = twins(adjacency, peripheral(adjacency, seed));
+        scratch.iter_mut().for_each(|l| *l = usize::MAX);
+        let depth = search(adjacency, &corner, &mut scratch, 0);
+        let far_end: Vec<usize> = (0..n).filter(|&u| scratch[u] == depth - 1).collect();
+        next_level += search(adjacency, &far_end, &mut level, next_level);
     }
     level
 }
@@ -412,9 +418,9 @@ mod tests {
         lu.solve(&mut b);
         let error = b.iter().zip(&x).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
         assert!(error < 1e-13, "{error:e}");
-        // A 7 × 5 grid with 9-point coupling, searched from a corner: the levels are
-        // the shells max(|dx|, |dy|) = k, the largest of 9 points.
-        assert!(lu.largest_level() <= 9 * 3, "{}", lu.largest_level());
+        // A 7 × 5 grid with 9-point coupling: the levels are its columns of 5 points
+        // (a search from a corner would give shells of up to 9).
+        assert_eq!(lu.largest_level(), 5 * 3);
     }
 
     #[test]
