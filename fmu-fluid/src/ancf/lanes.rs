@@ -86,8 +86,9 @@ impl PointChunk {
     #[inline(always)]
     pub fn gradient_of(&self, e: &ElementCoordinates) -> LaneMatrix3 {
         let mut f = [[[0.0; LANES]; 3]; 3];
-        for (k, g) in self.gradients.iter().enumerate() {
-            for (r, f_row) in f.iter_mut().enumerate() {
+        // Row by row, so that a row's 24 accumulators stay in registers.
+        for (r, f_row) in f.iter_mut().enumerate() {
+            for (k, g) in self.gradients.iter().enumerate() {
                 let e_rk = e[3 * k + r];
                 for (f_rc, g_c) in f_row.iter_mut().zip(g) {
                     for lane in 0..LANES {

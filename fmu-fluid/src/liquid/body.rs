@@ -466,6 +466,10 @@ impl LiquidBody {
             b.project_mass(&xs, |which, i, j, v| sink.add(blocks[which], i, j, v));
             return;
         }
+        // Weighted, the three blocks are M_s ⊗ X with one 3 × 3 X for all entries.
+        let weighted = sink.weights().map(|[wm, wd, wk]| {
+            nalgebra::Matrix3::identity() * wm + loads.coriolis * wd + loads.transport * wk
+        });
         let scalar = self.mass.scalar();
         for i in 0..scalar.dim() {
             for (j, m) in scalar.row(i) {
@@ -477,6 +481,10 @@ impl LiquidBody {
                     for b in 0..3 {
                         let fj = self.dofs.free_index(3 * j + b);
                         if fj == FIXED {
+                            continue;
+                        }
+                        if let Some(x) = &weighted {
+                            sink.add_weighted(fi, fj, m * x[(a, b)]);
                             continue;
                         }
                         let identity = if a == b { m } else { 0.0 };
