@@ -19,7 +19,7 @@
 //! Without one the body is exactly the walls-only body.
 
 use dynamics::{Block, Blocks, ModelError, Pattern, Point, System, Tangent};
-use nalgebra::Vector3;
+use nalgebra::{Matrix3, Vector3};
 
 use super::assembly::{BlockSink, Triplets};
 use super::contact::{Contact, ContactSummary};
@@ -35,7 +35,7 @@ use super::pressure::PressureSpace;
 use super::rotation::RotationPenalty;
 use super::walls::{Dofs, FIXED};
 use super::wrench::{generalized_wrench, LiquidWrench, Wrench};
-use crate::ancf::{ElementCoordinates, ElementQuadrature, COORDINATE_COUNT};
+use crate::ancf::{ElementCoordinates, ElementQuadrature, COORDINATE_COUNT, SHAPE_COUNT};
 
 /// Reference positions within this of a wall plane are on the wall \[m\].
 const WALL_TOLERANCE: f64 = 1e-9;
@@ -59,6 +59,9 @@ struct Work {
     el_v: ElementCoordinates,
     el_q: ElementCoordinates,
     tangent: TangentScratch,
+    /// X of the inertia's M̄ ⊗ X when each element adds its own to its weighted
+    /// tangent (see [`LiquidBody::assemble`]).
+    element_inertia: Option<Matrix3<f64>>,
     /// Σ F_p and Σ r_p × F_p of the contact on the liquid at the last residual.
     contact_wrench: Wrench,
 }
@@ -207,6 +210,7 @@ impl LiquidBody {
             el_v: z,
             el_q: z,
             tangent: TangentScratch::new(max_points),
+            element_inertia: None,
             contact_wrench: Wrench::default(),
         };
         Ok(LiquidBody {
@@ -446,10 +450,19 @@ impl LiquidBody {
     /// Adds the analytic M, D, K blocks at `x` (free indices) into `sink`.
     pub fn assemble(&mut self, x: &Point, sink: &mut impl BlockSink) -> Result<(), LiquidError> {
         self.load(x)?;
-        self.assemble_inertia(sink);
         self.work.tangent.form = sink.weights().map_or(TangentForm::Separate, |[_, d, k]| {
             TangentForm::Weighted { damping: d, stiffness: k }
         });
+        // Weighted, the inertia M_s ⊗ X is each element's M̄ ⊗ X added to its own
+        // tangent before the scatter: one scatter pass instead of two. The FFR
+        // projection takes it globally.
+        self.work.element_inertia = match sink.weights() {
+            Some(w) if self.ffr.is_none() => Some(self.inertia_block(w)),
+            _ => None,
+        };
+        if self.work.element_inertia.is_none() {
+            self.assemble_inertia(sink);
+        }
         for el in 0..self.mesh.element_count() {
             self.element_tangent(el)?;
             self.scatter_element(el, sink);
@@ -467,9 +480,7 @@ impl LiquidBody {
             return;
         }
         // Weighted, the three blocks are M_s ⊗ X with one 3 × 3 X for all entries.
-        let weighted = sink.weights().map(|[wm, wd, wk]| {
-            nalgebra::Matrix3::identity() * wm + loads.coriolis * wd + loads.transport * wk
-        });
+        let weighted = sink.weights().map(|w| self.inertia_block(w));
         let scalar = self.mass.scalar();
         for i in 0..scalar.dim() {
             for (j, m) in scalar.row(i) {
@@ -501,6 +512,12 @@ impl LiquidBody {
         }
     }
 
+    /// X = w_M I + w_D 2ω̃ + w_K (α̃ + ω̃ω̃): the inertia's weighted M, D, K are M_s ⊗ X.
+    fn inertia_block(&self, [wm, wd, wk]: [f64; 3]) -> Matrix3<f64> {
+        let loads = self.motion.frame_loads();
+        Matrix3::identity() * wm + loads.coriolis * wd + loads.transport * wk
+    }
+
     /// Element `el`'s internal K and D into the tangent scratch.
     fn element_tangent(&mut self, el: usize) -> Result<(), LiquidError> {
         let w = &mut self.work;
@@ -519,6 +536,9 @@ impl LiquidBody {
         }
         if let Some(c) = &self.contact {
             c.add_element_tangent(el, &w.el_e, &w.el_v, t.form, &mut t.stiffness, &mut t.damping);
+        }
+        if let Some(x) = &w.element_inertia {
+            add_mass_kron(self.mass.element(self.mesh.class_of(el)), x, &mut t.stiffness);
         }
         Ok(())
     }
@@ -554,6 +574,7 @@ impl LiquidBody {
     ) -> Result<(), LiquidError> {
         self.load(x)?;
         self.work.tangent.form = TangentForm::Separate;
+        self.work.element_inertia = None;
         for el in 0..self.mesh.element_count() {
             self.element_tangent(el)?;
             let t = &self.work.tangent;
@@ -615,6 +636,25 @@ impl LiquidBody {
             torque: self.motion.to_world(&tank.torque),
         };
         Ok(LiquidWrench { tank, world })
+    }
+}
+
+/// out += M̄ ⊗ X on the element's 96 coordinates (entry (3i + a, 3j + b) gets
+/// M̄_ij X_ab).
+fn add_mass_kron(
+    m_bar: &crate::ancf::ScalarMassMatrix,
+    x: &Matrix3<f64>,
+    out: &mut faer::Mat<f64>,
+) {
+    for j in 0..SHAPE_COUNT {
+        for i in 0..SHAPE_COUNT {
+            let m = m_bar[(i, j)];
+            for b in 0..3 {
+                for a in 0..3 {
+                    out[(3 * i + a, 3 * j + b)] += m * x[(a, b)];
+                }
+            }
+        }
     }
 }
 

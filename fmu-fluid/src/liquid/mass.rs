@@ -78,6 +78,8 @@ pub struct GlobalMass {
     scalar: ScalarSparse,
     vector: Vec<f64>,
     total: f64,
+    /// M̄ of each element class.
+    elements: Vec<ScalarMassMatrix>,
 }
 
 impl GlobalMass {
@@ -101,7 +103,13 @@ impl GlobalMass {
         }
         // Position slots of m̂ sum to the element masses (Σ_k s_k1 = 1).
         let total = vector.iter().step_by(4).sum();
-        GlobalMass { scalar: ScalarSparse::from_triplets(n, triplets), vector, total }
+        let elements = bars.into_iter().map(|(m_bar, _)| m_bar).collect();
+        GlobalMass { scalar: ScalarSparse::from_triplets(n, triplets), vector, total, elements }
+    }
+
+    /// M̄ of element class `class` (its share of M_s, [`Mesh::class_of`]).
+    pub fn element(&self, class: usize) -> &ScalarMassMatrix {
+        &self.elements[class]
     }
 
     /// The scalar mass matrix M_s \[kg, kg·m, kg·m²\]; M = M_s ⊗ I3.
