@@ -54,7 +54,9 @@ pub const CONTACT_SETTLE_SHIFTS: [f64; 3] = [1e4, 1e5, 1e6];
 /// truck liquid, so a stale matrix that converges in 8 more iterations is cheaper
 /// (measured on the prescribed lane change: 586 factorizations and 4,336 iterations
 /// in 29 s against 732 and 3,429 in 38 s at the default 3; without reuse 1,093 and
-/// 2,454 in 48 s).
+/// 2,454 in 48 s). Since the block LU and the weighted tangents (2026-12-17) a tangent
+/// and its factorization cost about 20 residuals and solves; 4, 6, 8 and 12 then gave
+/// 404, 344, 322 and 322 factorizations and run times within the machine's noise.
 const REUSED_REFACTOR: u32 = 8;
 
 /// Increments of a kept Newton matrix that Anderson acceleration combines. The
