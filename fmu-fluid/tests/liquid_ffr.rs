@@ -5,12 +5,14 @@
 mod liquid_common;
 
 use dynamics::{Block, Point};
+use fluid::ancf_fidelity::Coordinates;
 use fluid::liquid::{
     settle, Contact, ContactParams, Dofs, FfrBasis, LiquidBody, LiquidParams, PressureSpace,
     SettleParams, TankMesh, TankMotion, WallConditions, STANDARD_GRAVITY,
 };
 use liquid_common::{
-    at_rest, box_body, box_body_ffr, fd_jacobian, hydrostatic, relative_error, tumbling, Lcg, Wrt,
+    at_rest, box_body, box_body_ffr, contact_body, fd_jacobian, hydrostatic, relative_error,
+    tumbling, Lcg, Wrt,
 };
 use nalgebra::Vector3;
 
@@ -71,11 +73,7 @@ fn projected_penalty_tangent_matches_differences() {
 /// gradients in B, the contact's tangent seen through B).
 fn truck_ffr(counts: [usize; 3]) -> LiquidBody {
     let mesh = TankMesh::new(fluid::tank::TankShape::truck(), 0.5, counts).unwrap();
-    let built = mesh.build().unwrap();
-    let params = ContactParams { reference_gaps: true, ..ContactParams::default() };
-    let contact = Contact::new(&built, mesh.shape, params).unwrap();
-    let basis = FfrBasis::new(&built, &[], WallConditions::Exact, 0.0).unwrap();
-    LiquidBody::ffr(built, basis, LiquidParams::default(), Some(contact)).unwrap()
+    contact_body(mesh, LiquidParams::default(), Coordinates::AncfFfr)
 }
 
 #[test]

@@ -55,9 +55,7 @@ fn the_symmetric_part_moves_the_box_liquid_as_the_lu_does() {
     let (lu, lu_stats) = lateral_step(LinearSolver::Lu);
     let (ldlt, ldlt_stats) = lateral_step(LinearSolver::SymmetricLdlt);
     eprintln!("LU {lu_stats:?}\nLDLT {ldlt_stats:?}");
-    let excursion = lu.iter().map(|x| (x - lu[0]).abs()).fold(0.0, f64::max);
-    let difference = lu.iter().zip(&ldlt).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
-    eprintln!("excursion {excursion:.3e} m, largest difference {difference:.3e} m");
+    let (excursion, difference) = excursion_and_difference(&lu, &ldlt);
     assert!(excursion > 0.04, "the liquid moved: {excursion}");
     assert!(difference < 4e-8 * excursion, "{difference} of {excursion}");
     let within = |ldlt: u64, lu: u64| 100 * ldlt <= 103 * lu;
@@ -79,13 +77,20 @@ fn the_block_lu_moves_the_truck_liquid_as_the_sparse_lu_does() {
     let (lu, lu_stats) = run(LinearSolver::Lu);
     let (blocks, block_stats) = run(LinearSolver::BlockTridiagonal);
     eprintln!("LU {lu_stats:?}\nblocks {block_stats:?}");
-    let excursion = lu.iter().map(|x| (x - lu[0]).abs()).fold(0.0, f64::max);
-    let difference = lu.iter().zip(&blocks).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
-    eprintln!("excursion {excursion:.3e} m, largest difference {difference:.3e} m");
+    let (excursion, difference) = excursion_and_difference(&lu, &blocks);
     assert!(excursion > 0.01, "the liquid moved: {excursion}");
     assert!(difference < 1e-13 * excursion, "{difference} of {excursion}");
     assert_eq!(block_stats.newton_iterations, lu_stats.newton_iterations);
     assert_eq!(block_stats.factorizations, lu_stats.factorizations);
+}
+
+/// The reference response's largest excursion from its start, and the largest
+/// difference of `other` from it \[m\].
+fn excursion_and_difference(reference: &[f64], other: &[f64]) -> (f64, f64) {
+    let excursion = reference.iter().map(|x| (x - reference[0]).abs()).fold(0.0, f64::max);
+    let difference = reference.iter().zip(other).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
+    eprintln!("excursion {excursion:.3e} m, largest difference {difference:.3e} m");
+    (excursion, difference)
 }
 
 fn solver_of(shape: TankShape, counts: [usize; 3], friction: f64) -> LinearSolver {

@@ -9,13 +9,10 @@ mod liquid_common;
 
 use dynamics::{Block, Point};
 use fluid::ancf_fidelity::Coordinates;
-use fluid::liquid::{
-    BlockSink, Contact, ContactParams, Dofs, FfrBasis, LiquidBody, LiquidParams, TankMesh,
-    WallConditions,
-};
+use fluid::liquid::{BlockSink, LiquidBody, LiquidParams, TankMesh, WallConditions};
 use fluid::tank::TankShape;
 use fluid::variables::FFR_ROTATION_PENALTY;
-use liquid_common::{box_body, box_body_ffr, tumbling, Lcg};
+use liquid_common::{box_body, box_body_ffr, contact_body, tumbling, Lcg};
 use nalgebra::DMatrix;
 
 /// The Newton weights of a 10 ms generalized-alpha step (ρ∞ = 0.8): M, γ' D, β' K.
@@ -73,23 +70,11 @@ fn weighted_error(body: &mut LiquidBody, z_stride: usize, into_wall: f64) -> (f6
     ((sink.matrix - &expected).amax() / expected.amax(), penetration)
 }
 
-/// The truck tank meshed `counts`, held by contact, in `coordinates`.
+/// The truck tank half full, meshed `counts`, held by contact, in `coordinates`.
 fn truck(counts: [usize; 3], coordinates: Coordinates) -> LiquidBody {
     let mesh = TankMesh::new(TankShape::truck(), 0.5, counts).unwrap();
-    let built = mesh.build().unwrap();
-    let params = ContactParams { reference_gaps: true, ..ContactParams::default() };
-    let contact = Contact::new(&built, mesh.shape, params).unwrap();
     let liquid = coordinates.liquid_params(LiquidParams::default(), FFR_ROTATION_PENALTY);
-    match coordinates {
-        Coordinates::Ancf => {
-            let free = Dofs::from_mask(&vec![false; built.coordinate_count()]);
-            LiquidBody::with_contact(built, free, liquid, contact).unwrap()
-        }
-        Coordinates::AncfFfr => {
-            let basis = FfrBasis::new(&built, &[], WallConditions::Exact, 0.0).unwrap();
-            LiquidBody::ffr(built, basis, liquid, Some(contact)).unwrap()
-        }
-    }
+    contact_body(mesh, liquid, coordinates)
 }
 
 #[test]

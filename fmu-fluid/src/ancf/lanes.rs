@@ -147,20 +147,10 @@ pub fn determinant(f: &LaneMatrix3, cof: &LaneMatrix3) -> Lanes {
     det
 }
 
-/// A Bᵀ at each lane: (A Bᵀ)_rc = Σ_m A_rm B_cm.
+/// Bᵀ at each lane.
 #[inline(always)]
-pub fn times_transposed(a: &LaneMatrix3, b: &LaneMatrix3) -> LaneMatrix3 {
-    let mut out = [[[0.0; LANES]; 3]; 3];
-    for r in 0..3 {
-        for c in 0..3 {
-            for m in 0..3 {
-                for lane in 0..LANES {
-                    out[r][c][lane] += a[r][m][lane] * b[c][m][lane];
-                }
-            }
-        }
-    }
-    out
+pub fn transpose(b: &LaneMatrix3) -> LaneMatrix3 {
+    std::array::from_fn(|r| std::array::from_fn(|c| b[c][r]))
 }
 
 /// A B at each lane.

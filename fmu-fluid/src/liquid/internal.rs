@@ -132,7 +132,7 @@ pub fn add_element_force(
 /// L = Ḟ F⁻¹ = Ḟ cofᵀ / J at each lane.
 #[inline(always)]
 fn velocity_gradient(f_dot: &LaneMatrix3, cof: &LaneMatrix3, det: &Lanes) -> LaneMatrix3 {
-    let mut l = lanes::times_transposed(f_dot, cof);
+    let mut l = lanes::times(f_dot, &lanes::transpose(cof));
     for row in l.iter_mut().flatten() {
         for (v, d) in row.iter_mut().zip(det) {
             *v /= d;

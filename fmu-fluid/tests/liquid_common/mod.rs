@@ -33,17 +33,12 @@ pub fn truck_body(counts: [usize; 3]) -> (LiquidBody, Vec<f64>) {
 }
 
 /// The liquid of `mesh` in ANCF or ANCF/FFR `coordinates`, held by contact alone (as
-/// fluid.fmu builds it), settled hydrostatically at rest: the body, its q and how the
-/// settle went.
-pub fn tank_body(
-    mesh: TankMesh,
-    params: LiquidParams,
-    coordinates: Coordinates,
-) -> (LiquidBody, Vec<f64>, SettleReport) {
+/// fluid.fmu builds it), at its stress-free reference.
+pub fn contact_body(mesh: TankMesh, params: LiquidParams, coordinates: Coordinates) -> LiquidBody {
     let built = mesh.build().unwrap();
     let contact_params = ContactParams { reference_gaps: true, ..ContactParams::default() };
     let contact = Contact::new(&built, mesh.shape, contact_params).unwrap();
-    let mut body = match coordinates {
+    match coordinates {
         Coordinates::Ancf => {
             let dofs = Dofs::from_mask(&vec![false; built.coordinate_count()]);
             LiquidBody::with_contact(built, dofs, params, contact).unwrap()
@@ -52,7 +47,17 @@ pub fn tank_body(
             let basis = FfrBasis::new(&built, &[], WallConditions::Exact, 0.0).unwrap();
             LiquidBody::ffr(built, basis, params, Some(contact)).unwrap()
         }
-    };
+    }
+}
+
+/// [`contact_body`] settled hydrostatically at rest: the body, its q and how the
+/// settle went.
+pub fn tank_body(
+    mesh: TankMesh,
+    params: LiquidParams,
+    coordinates: Coordinates,
+) -> (LiquidBody, Vec<f64>, SettleReport) {
+    let mut body = contact_body(mesh, params, coordinates);
     let mut q = body.reference_coordinates();
     // The start has no contact stiffness: a pseudo-time march first (as fluid.fmu does).
     let report =
