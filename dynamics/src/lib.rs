@@ -32,7 +32,7 @@ pub use error::{Error, Failure, Report, Stats};
 pub use fd::FiniteDiff;
 pub use init::InitReport;
 pub use integrator::{GeneralizedAlpha, StepMatrix};
-pub use linear::{FactorizationFailure, LinearSolver};
+pub use linear::{FactorizationFailure, LinearSolver, WeightedMatrix};
 pub use params::{Landing, NewtonParams, Params};
 pub use state::State;
 pub use system::{Block, Blocks, ModelError, Point, System};

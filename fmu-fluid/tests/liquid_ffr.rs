@@ -7,8 +7,8 @@ mod liquid_common;
 use dynamics::{Block, Point};
 use fluid::ancf_fidelity::Coordinates;
 use fluid::liquid::{
-    settle, Contact, ContactParams, Dofs, FfrBasis, LiquidBody, LiquidParams, PressureSpace,
-    SettleParams, TankMesh, TankMotion, WallConditions, STANDARD_GRAVITY,
+    settle, Dofs, FfrBasis, LiquidBody, LiquidParams, PressureSpace, SettleParams, TankMesh,
+    TankMotion, WallConditions, STANDARD_GRAVITY,
 };
 use liquid_common::{
     at_rest, box_body, box_body_ffr, contact_body, fd_jacobian, hydrostatic, relative_error,

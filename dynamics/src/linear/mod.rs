@@ -10,6 +10,9 @@ mod lu;
 use faer::sparse::{SparseColMatRef, SymbolicSparseColMatRef};
 use faer::Par;
 
+use crate::error::Error;
+use crate::tangent::{Pattern, Tangent};
+
 use block_tridiagonal::{BlockFactors, BlockTridiagonalLu};
 use ldlt::SymmetricLdlt;
 use lu::SparseLu;
@@ -123,5 +126,47 @@ impl Factorization {
             (Factorization::Blocks(f), Factors::Blocks(b)) => f.set_factors(*b),
             _ => debug_assert!(false, "factors of the other solver"),
         }
+    }
+}
+
+/// A matrix w_M M + w_D D + w_K K of a system's pattern, assembled into a [`Tangent`]
+/// and factored by a [`LinearSolver`], for Newton solves outside the integrator (static
+/// equilibria, pseudo-time marches). The pattern is analysed once; each assembly and
+/// factorization reuses it.
+pub struct WeightedMatrix {
+    jac: Tangent,
+    linear: Factorization,
+}
+
+impl WeightedMatrix {
+    /// For the unconstrained `pattern`, factored by `solver`.
+    pub fn new(pattern: Pattern, solver: LinearSolver) -> Result<WeightedMatrix, Error> {
+        let jac = Tangent::new(pattern);
+        if jac.n_c() > 0 {
+            return Err(Error::InvalidArgument("a weighted matrix has no constraints".into()));
+        }
+        let linear = Factorization::new(solver, jac.symbolic(), Par::Seq)
+            .map_err(|e| Error::Setup(e.to_string()))?;
+        Ok(WeightedMatrix { jac, linear })
+    }
+
+    /// The tangent, zeroed, its blocks weighted `weights` (M, D, K): assemble into it,
+    /// then [`WeightedMatrix::factor`].
+    pub fn start(&mut self, [m, d, k]: [f64; 3]) -> &mut Tangent {
+        self.jac.reset([m, d, k, 0.0], 0.0);
+        &mut self.jac
+    }
+
+    /// Factors what was assembled since [`WeightedMatrix::start`].
+    pub fn factor(&mut self) -> Result<(), Error> {
+        if let Some(m) = self.jac.miss() {
+            return Err(Error::PatternMiss { block: m.block, row: m.row, col: m.col });
+        }
+        self.linear.factor(self.jac.matrix()).map_err(|e| Error::Setup(e.to_string()))
+    }
+
+    /// Solves A x = rhs in place with the last factorization.
+    pub fn solve(&mut self, rhs: &mut [f64]) {
+        self.linear.solve(rhs);
     }
 }

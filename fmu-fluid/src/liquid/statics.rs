@@ -2,7 +2,8 @@
 //! hydrostatic state, or the tilted surface under a steady acceleration.
 //!
 //! Solves r(e, ė = 0, ë = 0) = 0 on the free coordinates by Newton with a mass shift,
-//! (K + ε M) Δ = −r, with faer's sparse LU. The shift is what makes this solvable at
+//! (K + ε M) Δ = −r, factored by the block-tridiagonal LU (the pattern analysed once
+//! per settle; [`dynamics::WeightedMatrix`]). The shift is what makes this solvable at
 //! all: the liquid has tens of isochoric zero-stiffness modes (DESIGN.md), and at the
 //! stress-free start the sloshing modes have no stiffness either (the prestress that
 //! restores them is what we are solving for). ε follows the residual (switched
@@ -13,10 +14,7 @@
 //! search), and after eight halvings retried with 10 ε. Any point of the zero-mode
 //! family is an equilibrium.
 
-use dynamics::{Point, System};
-use faer::linalg::solvers::Solve;
-use faer::sparse::{SparseColMat, Triplet};
-use faer::Mat;
+use dynamics::{LinearSolver, Pattern, Point, System, WeightedMatrix};
 
 use nalgebra::Vector3;
 
@@ -104,12 +102,17 @@ pub fn settle(
         residual: f64::NAN,
         tolerance,
     })?;
+    let mut pattern = Pattern::new(n, 0);
+    body.pattern(&mut pattern);
+    let solver_error = |e: dynamics::Error| LiquidError::Solver(e.to_string());
+    let mut matrix =
+        WeightedMatrix::new(pattern, LinearSolver::BlockTridiagonal).map_err(solver_error)?;
     let mut shift = p.initial_shift;
     for it in 0..p.max_iterations {
         if norm <= tolerance {
             return Ok(SettleReport { iterations: it, residual: norm, shift });
         }
-        let step = shifted_newton_step(body, q, &zero, &r, shift)?;
+        let step = shifted_newton_step(body, &mut matrix, q, &zero, &r, shift)?;
         match line_search(body, q, &step, &zero, norm2(&r), &mut trial, &mut r_trial) {
             Some((alpha, trial_norm)) => {
                 // Full steps let the shift fall with the residual; cut ones keep it.
@@ -167,28 +170,21 @@ fn line_search(
     None
 }
 
-/// Δ from (K + ε M) Δ = −r at q (at rest).
+/// Δ from (K + ε M) Δ = −r at q (at rest), `matrix` assembled and factored anew.
 fn shifted_newton_step(
     body: &mut LiquidBody,
+    matrix: &mut WeightedMatrix,
     q: &[f64],
     zero: &[f64],
     r: &[f64],
     shift: f64,
 ) -> Result<Vec<f64>, LiquidError> {
-    let n = q.len();
-    let m = body.matrices(&Point { q, v: zero, vdot: zero, lambda: &[] })?;
-    let entries: Vec<Triplet<usize, usize, f64>> = m
-        .stiffness
-        .iter()
-        .map(|&(i, j, v)| Triplet::new(i, j, v))
-        .chain(m.mass.iter().map(|&(i, j, v)| Triplet::new(i, j, shift * v)))
-        .collect();
-    let a = SparseColMat::<usize, f64>::try_new_from_triplets(n, n, &entries)
-        .map_err(|e| LiquidError::Solver(format!("{e:?}")))?;
-    let lu = a.sp_lu().map_err(|e| LiquidError::Solver(format!("{e:?}")))?;
-    let mut rhs = Mat::<f64>::from_fn(n, 1, |i, _| -r[i]);
-    lu.solve_in_place(rhs.as_mut());
-    let step: Vec<f64> = (0..n).map(|i| rhs[(i, 0)]).collect();
+    let x = Point { q, v: zero, vdot: zero, lambda: &[] };
+    let solver_error = |e: dynamics::Error| LiquidError::Solver(e.to_string());
+    body.assemble(&x, matrix.start([shift, 0.0, 1.0]))?;
+    matrix.factor().map_err(solver_error)?;
+    let mut step: Vec<f64> = r.iter().map(|v| -v).collect();
+    matrix.solve(&mut step);
     if step.iter().all(|x| x.is_finite()) {
         Ok(step)
     } else {
