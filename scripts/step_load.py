@@ -1,31 +1,44 @@
 #!/usr/bin/env python3
-"""A hard case for the ANCF liquid: the half-full truck tank (fluid.fmu alone, the
-thesis's 48-element mesh) hit by a sudden acceleration of G g at t = 0.5 s, lateral
-(axis y) or longitudinal (axis x, a braking tank decelerates: G < 0), and held there,
-in fmpy. Prints the range and the end value of the wrench, the centre of mass, the
-smallest det J, the volume error and the kinetic energy.
+"""A hard case for the continuum liquid: the half-full truck tank (fluid.fmu alone, the
+thesis's 48-element ANCF mesh, or its 112-element ANCF/FFR mesh) hit by a sudden
+acceleration of G g at t = 0.5 s, lateral (axis y) or longitudinal (axis x, a braking
+tank decelerates: G < 0), and held there, in fmpy. Prints the range and the end value
+of the wrench, the centre of mass, the smallest det J, the volume error and the kinetic
+energy.
 
-    .venv/bin/python scripts/step_load.py [G] [STOP] [AXIS]   (defaults 1.0, 3.0 s, y)
+    .venv/bin/python scripts/step_load.py [G] [STOP] [AXIS] [FIDELITY]
+        (defaults 1.0, 3.0 s, y, ancf; FIDELITY ancf or ancf-ffr)
 """
+import pathlib
 import sys
-import time
 
 import numpy as np
-from fmpy import simulate_fmu
+
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+from lane_change import simulate  # noqa: E402
 
 g = float(sys.argv[1]) if len(sys.argv) > 1 else 1.0
 stop = float(sys.argv[2]) if len(sys.argv) > 2 else 3.0
 axis = sys.argv[3] if len(sys.argv) > 3 else "y"
+fidelity = sys.argv[4] if len(sys.argv) > 4 else "ancf"
+# Each fidelity's thesis mesh (Sec. 2.9, 4.6.2).
+MESHES = {"ancf": (6, 4, 2), "ancf-ffr": (14, 4, 2)}
+if fidelity not in MESHES:
+    sys.exit(f"FIDELITY must be one of {sorted(MESHES)}, not {fidelity!r}")
+mesh = MESHES[fidelity]
 k = {"x": 1, "y": 2}[axis]
 t = np.array([0.0, 0.5 - 1e-9, 0.5, stop])
 a = np.array([0.0, 0.0, g * 9.81, g * 9.81])
 sig = np.array(list(zip(t, a)), dtype=[("time", float), (f"tank.a[{k}]", float)])
 outputs = [f"wrench.f[{k}]", "wrench.f[3]", f"liquid.com[{k}]", "liquid.com[3]", "liquid.min_det_j",
            "liquid.volume_error", "liquid.kinetic_energy"]
-t0 = time.time()
-r = simulate_fmu("target/fmu/fluid.fmu", stop_time=stop, output_interval=0.01, input=sig,
-                 output=outputs, start_values={"fidelity": 2, "mesh.n[1]": 6, "mesh.n[2]": 4,
-                                               "mesh.n[3]": 2, "solver.step": 0.01})
-print(f"{g} g step along {axis} at 0.5 s, {stop} s in {time.time() - t0:.0f} s of wall time")
+r, failure, wall, _ = simulate("target/fmu/fluid.fmu", fidelity, sig, outputs, stop, 0.01,
+                               start_values={"mesh.n[1]": mesh[0], "mesh.n[2]": mesh[1],
+                                             "mesh.n[3]": mesh[2]})
+print(f"{fidelity}: {g} g step along {axis} at 0.5 s, {r['time'][-1]:g} of {stop} s in {wall:.0f} s "
+      f"of wall time")
+if failure is not None:
+    print(f"  FAILED after t = {r['time'][-1]:g} s: {failure}")
 for n in outputs:
     print(f"  {n}: {r[n].min():.6g} .. {r[n].max():.6g}, at the end {r[n][-1]:.6g}")
+sys.exit(0 if failure is None else 1)
