@@ -7,34 +7,38 @@
 
 mod liquid_common;
 
-use dynamics::{Block, Point};
-use fluid::ancf_fidelity::Coordinates;
+use dynamics::{AlphaCoefficients, Block, Point};
+use fluid::ancf_fidelity::{Coordinates, RHO_INF};
 use fluid::liquid::{BlockSink, LiquidBody, LiquidParams, TankMesh, WallConditions};
 use fluid::tank::TankShape;
 use fluid::variables::FFR_ROTATION_PENALTY;
 use liquid_common::{box_body, box_body_ffr, contact_body, tumbling, Lcg};
 use nalgebra::DMatrix;
 
-/// The Newton weights of a 10 ms generalized-alpha step (ρ∞ = 0.8): M, γ' D, β' K.
-const WEIGHTS: [f64; 3] = [1.0, 6.1e-3, 2.2e-5];
+/// The Newton weights (M, D, K) of fluid.fmu's 10 ms generalized-alpha step: 1, γ', β'.
+fn weights() -> [f64; 3] {
+    let (bp, gp) = AlphaCoefficients::from_rho_inf(RHO_INF).newton_weights(0.01);
+    [1.0, gp, bp]
+}
 
-/// Largest difference measured: 3.9e-16 of the largest entry (the FFR box), the
+/// Largest difference measured: 4.0e-16 of the largest entry (the ANCF box), the
 /// rounding of the two summation orders; faer's products fuse multiply-adds on some
 /// CPUs and not on others, so the bound leaves a factor 2.5.
 const TOL: f64 = 1e-15;
 
 /// A dense sink that sums the weighted blocks, as `dynamics::Tangent` does.
 struct WeightedDense {
+    weights: [f64; 3],
     matrix: DMatrix<f64>,
 }
 
 impl BlockSink for WeightedDense {
     fn add(&mut self, block: Block, i: usize, j: usize, value: f64) {
-        self.matrix[(i, j)] += WEIGHTS[block as usize] * value;
+        self.matrix[(i, j)] += self.weights[block as usize] * value;
     }
 
     fn weights(&self) -> Option<[f64; 3]> {
-        Some(WEIGHTS)
+        Some(self.weights)
     }
 
     fn add_weighted(&mut self, i: usize, j: usize, value: f64) {
@@ -62,9 +66,9 @@ fn weighted_error(body: &mut LiquidBody, z_stride: usize, into_wall: f64) -> (f6
     let blocks = body.matrices(&x).unwrap();
     let expected = [Block::Mass, Block::Damping, Block::Stiffness]
         .iter()
-        .zip(WEIGHTS)
+        .zip(weights())
         .fold(DMatrix::zeros(n, n), |sum, (&b, w)| sum + blocks.dense(b) * w);
-    let mut sink = WeightedDense { matrix: DMatrix::zeros(n, n) };
+    let mut sink = WeightedDense { weights: weights(), matrix: DMatrix::zeros(n, n) };
     body.assemble(&x, &mut sink).unwrap();
     let penetration = body.contact_summary(&q).map_or(0.0, |s| s.max_penetration);
     ((sink.matrix - &expected).amax() / expected.amax(), penetration)

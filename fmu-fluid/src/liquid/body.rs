@@ -450,13 +450,14 @@ impl LiquidBody {
     /// Adds the analytic M, D, K blocks at `x` (free indices) into `sink`.
     pub fn assemble(&mut self, x: &Point, sink: &mut impl BlockSink) -> Result<(), LiquidError> {
         self.load(x)?;
-        self.work.tangent.form = sink.weights().map_or(TangentForm::Separate, |[_, d, k]| {
+        let weights = sink.weights();
+        self.work.tangent.form = weights.map_or(TangentForm::Separate, |[_, d, k]| {
             TangentForm::Weighted { damping: d, stiffness: k }
         });
         // Weighted, the inertia M_s ⊗ X is each element's M̄ ⊗ X added to its own
         // tangent before the scatter: one scatter pass instead of two. The FFR
         // projection takes it globally.
-        self.work.element_inertia = match sink.weights() {
+        self.work.element_inertia = match weights {
             Some(w) if self.ffr.is_none() => Some(self.inertia_block(w)),
             _ => None,
         };
@@ -479,8 +480,6 @@ impl LiquidBody {
             b.project_mass(&xs, |which, i, j, v| sink.add(blocks[which], i, j, v));
             return;
         }
-        // Weighted, the three blocks are M_s ⊗ X with one 3 × 3 X for all entries.
-        let weighted = sink.weights().map(|w| self.inertia_block(w));
         let scalar = self.mass.scalar();
         for i in 0..scalar.dim() {
             for (j, m) in scalar.row(i) {
@@ -492,10 +491,6 @@ impl LiquidBody {
                     for b in 0..3 {
                         let fj = self.dofs.free_index(3 * j + b);
                         if fj == FIXED {
-                            continue;
-                        }
-                        if let Some(x) = &weighted {
-                            sink.add_weighted(fi, fj, m * x[(a, b)]);
                             continue;
                         }
                         let identity = if a == b { m } else { 0.0 };

@@ -65,9 +65,14 @@ impl RotationPenalty {
         }
     }
 
-    /// Adds k_r R of class `class` to the element stiffness `k`.
+    /// Adds `scale` k_r R of class `class` to the element stiffness `k`, in place.
     pub fn add_stiffness(&self, class: usize, scale: f64, k: &mut Mat<f64>) {
-        *k += &self.matrices[class] * faer::Scale(scale);
+        let r = &self.matrices[class];
+        for j in 0..r.ncols() {
+            for i in 0..r.nrows() {
+                k[(i, j)] += scale * r[(i, j)];
+            }
+        }
     }
 }
 

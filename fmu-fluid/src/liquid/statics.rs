@@ -104,7 +104,6 @@ pub fn settle(
     })?;
     let mut pattern = Pattern::new(n, 0);
     body.pattern(&mut pattern);
-    let solver_error = |e: dynamics::Error| LiquidError::Solver(e.to_string());
     let mut matrix =
         WeightedMatrix::new(pattern, LinearSolver::BlockTridiagonal).map_err(solver_error)?;
     let mut shift = p.initial_shift;
@@ -170,6 +169,11 @@ fn line_search(
     None
 }
 
+/// The settle's factorization failed.
+fn solver_error(e: dynamics::Error) -> LiquidError {
+    LiquidError::Solver(e.to_string())
+}
+
 /// Δ from (K + ε M) Δ = −r at q (at rest), `matrix` assembled and factored anew.
 fn shifted_newton_step(
     body: &mut LiquidBody,
@@ -180,7 +184,6 @@ fn shifted_newton_step(
     shift: f64,
 ) -> Result<Vec<f64>, LiquidError> {
     let x = Point { q, v: zero, vdot: zero, lambda: &[] };
-    let solver_error = |e: dynamics::Error| LiquidError::Solver(e.to_string());
     body.assemble(&x, matrix.start([shift, 0.0, 1.0]))?;
     matrix.factor().map_err(solver_error)?;
     let mut step: Vec<f64> = r.iter().map(|v| -v).collect();
