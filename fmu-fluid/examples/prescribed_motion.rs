@@ -5,7 +5,7 @@
 //!
 //! ```sh
 //! cargo run --release -p fmu-fluid --features export --example prescribed_motion -- \
-//!     MOTION.csv OUT.csv [--start 0] [--stop 1] [--interval 0.01] [--mesh 6,4,2] [--solver-step 0.01] [--modes 0] [--friction 0.5] [--reuse-jacobian] [--ffr] [--rotation-penalty 1e4]
+//!     MOTION.csv OUT.csv [--start 0] [--stop 1] [--interval 0.01] [--mesh 6,4,2] [--solver-step 0.01] [--tolerance 1e-6] [--modes 0] [--friction 0.5] [--reuse-jacobian] [--ffr] [--rotation-penalty 1e4]
 //! ```
 //!
 //! MOTION.csv is a CSV of the FMI cross-check rules (fmpy's `write_csv`): a `time` column
@@ -30,7 +30,7 @@ use std::error::Error;
 use std::fmt::Write as _;
 use std::time::Instant;
 
-use fluid::ancf_fidelity::{AncfLiquid, AncfOutputs, AncfSetup, Coordinates};
+use fluid::ancf_fidelity::{AncfLiquid, AncfOutputs, AncfSetup, Coordinates, NEWTON_TOLERANCE};
 use fluid::liquid::{ContactParams, LiquidParams, TankMotion};
 use fluid::tank::TankShape;
 use fluid::variables::FFR_ROTATION_PENALTY;
@@ -155,6 +155,7 @@ struct Options {
     interval: f64,
     mesh: [usize; 3],
     solver_step: f64,
+    tolerance: f64,
     modes: usize,
     friction: f64,
     reuse_jacobian: bool,
@@ -173,6 +174,7 @@ fn options() -> Result<Options, Box<dyn Error>> {
         interval: 0.01,
         mesh: [6, 4, 2],
         solver_step: 0.01,
+        tolerance: NEWTON_TOLERANCE,
         modes: 0,
         friction: ContactParams::default().friction,
         reuse_jacobian: false,
@@ -194,6 +196,7 @@ fn options() -> Result<Options, Box<dyn Error>> {
             "--stop" => o.stop = value()?.parse()?,
             "--interval" => o.interval = value()?.parse()?,
             "--solver-step" => o.solver_step = value()?.parse()?,
+            "--tolerance" => o.tolerance = value()?.parse()?,
             "--modes" => o.modes = value()?.parse()?,
             "--friction" => o.friction = value()?.parse()?,
             "--rotation-penalty" => o.rotation_penalty = value()?.parse()?,
@@ -244,6 +247,7 @@ fn main() -> Result<(), Box<dyn Error>> {
         params: o.coordinates.liquid_params(LiquidParams::default(), o.rotation_penalty),
         contact: ContactParams { friction: o.friction, ..ContactParams::default() },
         step: o.solver_step,
+        tolerance: o.tolerance,
         reuse_jacobian: o.reuse_jacobian,
         modes: o.modes,
     };

@@ -59,6 +59,15 @@ pub const CONTACT_SETTLE_SHIFTS: [f64; 3] = [1e4, 1e5, 1e6];
 /// 404, 344, 322 and 322 factorizations and run times within the machine's noise.
 const REUSED_REFACTOR: u32 = 8;
 
+/// Default Newton tolerance of the liquid's steps (`solver.tolerance`), relative to
+/// its coordinates, and in metres for those near zero: 1 µm on a tank of metres.
+/// The step's truncation error is a hundred times larger (the 10 ms lane change is
+/// 0.2 % of its 45 mm swing off the 5 ms one), and loosening the tolerance from
+/// dynamics' default (1e-8 relative, 1e-10 absolute) to this left every output's
+/// error against the 5 ms run unchanged to the digits measured while halving the
+/// Newton iterations (docs/performance.md, "A Newton tolerance in metres").
+pub const NEWTON_TOLERANCE: f64 = 1e-6;
+
 /// Increments of a kept Newton matrix that Anderson acceleration combines. The
 /// prescribed lane change measured 2 as good as 3 or 4 (Newton iterations within
 /// 1 %); see docs/performance.md for what it saves.
@@ -106,6 +115,9 @@ pub struct AncfSetup {
     pub contact: ContactParams,
     /// Nominal internal step \[s\].
     pub step: f64,
+    /// Newton tolerance of a step: relative to the coordinates, and in metres (or
+    /// gradient units) near zero ([`NEWTON_TOLERANCE`]).
+    pub tolerance: f64,
     /// Keep the Newton matrix across communication points (`REUSED_REFACTOR`);
     /// off, every window starts from a matrix that is a function of its start state
     /// alone, so a restored state replays bit for bit.
@@ -120,8 +132,18 @@ impl AncfSetup {
     /// accelerated over [`ANDERSON_DEPTH`] increments, and the Newton matrix kept
     /// across sub-steps only with `reuse_jacobian`.
     fn integrator_params(&self) -> Result<Params, String> {
-        let accelerated =
-            NewtonParams { anderson_depth: ANDERSON_DEPTH, ..NewtonParams::default() };
+        if !(self.tolerance > 0.0 && self.tolerance <= 1e-2) {
+            return Err(format!(
+                "solver.tolerance = {}: need 0 < tolerance <= 1e-2",
+                self.tolerance
+            ));
+        }
+        let accelerated = NewtonParams {
+            anderson_depth: ANDERSON_DEPTH,
+            rtol: self.tolerance,
+            atol: self.tolerance,
+            ..NewtonParams::default()
+        };
         let newton = if self.reuse_jacobian {
             NewtonParams {
                 refactor_iterations: REUSED_REFACTOR,

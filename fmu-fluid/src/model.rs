@@ -33,6 +33,7 @@ struct Ports {
     fidelity: u32,
     mesh_n: [u32; 3],
     solver_step: u32,
+    solver_tolerance: u32,
     reuse_jacobian: u32,
     modes: u32,
     bulk_modulus: u32,
@@ -83,6 +84,7 @@ fn ports() -> &'static Ports {
             fidelity: t.integer_vr("fidelity"),
             mesh_n: std::array::from_fn(|i| t.integer_vr(&format!("mesh.n[{}]", i + 1))),
             solver_step: t.real_vr("solver.step"),
+            solver_tolerance: t.real_vr("solver.tolerance"),
             reuse_jacobian: t.boolean_vr("solver.reuse_jacobian"),
             modes: t.integer_vr("liquid.modes"),
             bulk_modulus: t.real_vr("liquid.bulk_modulus"),
@@ -176,6 +178,7 @@ fn ancf_setup(
         params,
         contact,
         step,
+        tolerance: r(p.solver_tolerance),
         reuse_jacobian,
         modes,
     })

@@ -7,6 +7,7 @@ use std::sync::OnceLock;
 use fmi2::description::{Causality, DefaultExperiment, EnumerationType, Variability};
 use fmi2::slave::{leak, Capabilities, Depends, ModelInfo, Var, VarType, VariableTable};
 
+use crate::ancf_fidelity::NEWTON_TOLERANCE;
 use crate::liquid::{ContactParams, LiquidParams};
 use crate::tank::TankShape;
 
@@ -177,6 +178,13 @@ fn ancf_parameters() -> Vec<Var> {
             contact.friction,
         )
         .range(Some(0.0), None),
+        Var::parameter(
+            "solver.tolerance",
+            "ancf: Newton tolerance of each internal step, relative to the liquid's coordinates (positions in m, gradients), with the same value as the absolute part in m for coordinates near zero",
+            "",
+            NEWTON_TOLERANCE,
+        )
+        .range(Some(0.0), Some(1e-2)),
     ]);
     v.push(Var {
         name: "solver.reuse_jacobian",

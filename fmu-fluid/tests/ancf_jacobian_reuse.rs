@@ -2,7 +2,7 @@
 //! communication points. It must take fewer factorizations than the fresh matrix of
 //! every window and reach the same solution to what the step sequence changes.
 
-use fluid::ancf_fidelity::{AncfLiquid, AncfSetup, Coordinates};
+use fluid::ancf_fidelity::{AncfLiquid, AncfSetup, Coordinates, NEWTON_TOLERANCE};
 use fluid::liquid::{ContactParams, LiquidParams, TankMotion};
 use fluid::tank::TankShape;
 use nalgebra::Vector3;
@@ -20,6 +20,7 @@ fn lateral_step(reuse_jacobian: bool) -> (Vec<f64>, dynamics::Stats) {
         params: LiquidParams::default(),
         contact: ContactParams::default(),
         step: STEP,
+        tolerance: NEWTON_TOLERANCE,
         reuse_jacobian,
         modes: 0,
     };
@@ -35,9 +36,11 @@ fn lateral_step(reuse_jacobian: bool) -> (Vec<f64>, dynamics::Stats) {
     (com, liquid.integrator_stats())
 }
 
-/// Measured (Anderson-accelerated Newton in both): 33 factorizations against 64 (246
-/// Newton iterations against 176); the centre of mass within 1.3e-9 m of the fresh
-/// run's, 1.7e-8 of its 77 mm excursion. (Plain modified Newton took 58 and 92.)
+/// Measured (Anderson-accelerated Newton in both, `NEWTON_TOLERANCE` = 1e-6): 20
+/// factorizations against 47 (153 Newton iterations against 97); the centre of mass
+/// within 8.1e-7 m of the fresh run's, inside the Newton tolerance of 1 µm (1.0e-5 of
+/// its 77 mm excursion). At the old 1e-8 relative, 1e-10 m tolerance it was 33 against
+/// 64 and within 1.3e-9 m.
 #[test]
 fn a_kept_matrix_saves_factorizations_and_finds_the_same_motion() {
     let (fresh, fresh_stats) = lateral_step(false);
@@ -47,7 +50,7 @@ fn a_kept_matrix_saves_factorizations_and_finds_the_same_motion() {
     let difference = fresh.iter().zip(&kept).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
     eprintln!("excursion {excursion:.3e} m, largest difference {difference:.3e} m");
     assert!(excursion > 5e-3, "the liquid moved: {excursion}");
-    assert!(difference < 2e-8 * excursion, "{difference} of {excursion}");
+    assert!(difference < NEWTON_TOLERANCE, "{difference} m of {excursion} m");
     assert!(
         100 * kept_stats.factorizations < 55 * fresh_stats.factorizations,
         "kept {kept_stats:?}, fresh {fresh_stats:?}"

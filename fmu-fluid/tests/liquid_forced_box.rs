@@ -9,7 +9,7 @@
 //! pointwise quantity at the contact line and converges slower (docs/validation.md,
 //! `scripts/sloshing_box.py`).
 
-use fluid::ancf_fidelity::{AncfLiquid, AncfSetup, Coordinates};
+use fluid::ancf_fidelity::{AncfLiquid, AncfSetup, Coordinates, NEWTON_TOLERANCE};
 use fluid::liquid::potential::ForcedBox;
 use fluid::liquid::{ContactParams, LiquidParams};
 use fluid::tank::TankShape;
@@ -37,6 +37,7 @@ fn centre_of_mass_error_with(nx: usize, nz: usize, params: LiquidParams) -> (f64
         params,
         contact: ContactParams::default(),
         step: STEP,
+        tolerance: NEWTON_TOLERANCE,
         reuse_jacobian: false,
         modes: 0,
     };

@@ -6,7 +6,7 @@
 mod liquid_common;
 
 use dynamics::{GeneralizedAlpha, LinearSolver, Params, State, Stats};
-use fluid::ancf_fidelity::{AncfLiquid, AncfSetup, Coordinates};
+use fluid::ancf_fidelity::{AncfLiquid, AncfSetup, Coordinates, NEWTON_TOLERANCE};
 use fluid::liquid::{ContactParams, LiquidParams, TankMotion};
 use fluid::tank::TankShape;
 use liquid_common::{box_body, hydrostatic, truck_body};
@@ -102,6 +102,7 @@ fn solver_of(shape: TankShape, counts: [usize; 3], friction: f64) -> LinearSolve
         params: LiquidParams::default(),
         contact: ContactParams { friction, ..ContactParams::default() },
         step: STEP,
+        tolerance: NEWTON_TOLERANCE,
         reuse_jacobian: false,
         modes: 0,
     };

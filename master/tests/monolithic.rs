@@ -15,14 +15,17 @@ use master::Outcome;
 use std::path::Path;
 
 /// The truck with the half-full tank on a coarse ANCF mesh, lane change starting at
-/// once, macro step `step`, until `stop`.
+/// once, macro step `step`, until `stop`. The liquid's Newton tolerance is 1e-9, not
+/// fluid.fmu's 1e-6, so that at H = h the coupled run matches the monolithic one to
+/// the coupling's tolerance rather than to the liquid's 1 µm.
 fn truck_scene(step: f64, stop: f64) -> String {
     format!(
         "[[fmu]]\nname = \"vehicle\"\npath = {v:?}\n[fmu.parameters]\nvehicle = \"truck\"\n\
          maneuver = \"lane_change\"\n\"maneuver.start\" = 0.05\n\"payload.mass\" = 0.0\n\
          \"solver.step\" = 5e-3\n\n\
          [[fmu]]\nname = \"fluid\"\npath = {f:?}\n[fmu.parameters]\nfidelity = \"ancf\"\n\
-         \"mesh.n[1]\" = 3\n\"mesh.n[2]\" = 2\n\"mesh.n[3]\" = 2\n\"solver.step\" = 5e-3\n\n\
+         \"mesh.n[1]\" = 3\n\"mesh.n[2]\" = 2\n\"mesh.n[3]\" = 2\n\"solver.step\" = 5e-3\n\
+         \"solver.tolerance\" = 1e-9\n\n\
          [[connect]]\nfrom = \"vehicle.tank.*\"\nto = \"fluid.tank.*\"\n\n\
          [[connect]]\nfrom = \"fluid.wrench.*\"\nto = \"vehicle.wrench.*\"\n\n\
          [simulation]\nstop = {stop}\nstep = {step}\n\n\
