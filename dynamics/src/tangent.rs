@@ -169,7 +169,21 @@ pub struct Tangent {
     /// Recorded sequences by (coordinate offset, key), and the one being written.
     sequences: HashMap<(usize, usize), Sequence>,
     recording: Option<Recording>,
+    /// Slots of the dense blocks of [`Tangent::add_weighted_block`] by (coordinate
+    /// offset, key).
+    block_slots: HashMap<(usize, usize), BlockSlots>,
 }
+
+/// The slot of each entry of a square dense block at `index`, column by column
+/// ([`NO_SLOT`]: outside the pattern; [`SKIPPED`]: a row or column not written).
+#[derive(Clone, Debug, Default)]
+struct BlockSlots {
+    index: Vec<usize>,
+    slots: Vec<u32>,
+}
+
+/// Slot of an entry of a skipped row or column in [`BlockSlots`].
+const SKIPPED: u32 = u32::MAX - 1;
 
 /// The (row, col, slot) of each entry an assembly added, in order.
 #[derive(Clone, Debug, Default)]
@@ -235,6 +249,7 @@ impl Tangent {
             diag_slots: Vec::with_capacity(n_q),
             miss: None,
             sequences: HashMap::new(),
+            block_slots: HashMap::new(),
             recording: None,
         };
         t.diag_slots =
@@ -295,6 +310,75 @@ impl Tangent {
     #[inline]
     pub fn add_weighted(&mut self, block: Block, i: usize, j: usize, value: f64) {
         self.accumulate(block, self.q_off + i, self.q_off + j, value);
+    }
+
+    /// Adds a square dense block as it is (weighted, as [`Tangent::add_weighted`]):
+    /// entry (a, b) of `values` at local (index\[a\], index\[b\]), where an index of
+    /// [`Tangent::SKIP`] drops its row and column. The slots are looked up once per
+    /// `key` and index set and kept, so a finite-element scatter costs one indexed add
+    /// an entry (an element's 9,216 entries through [`Tangent::add_weighted`] cost a
+    /// recorded-sequence check each, 40 % of the ANCF liquid's assembly).
+    pub fn add_weighted_block(
+        &mut self,
+        block: Block,
+        key: usize,
+        index: &[usize],
+        values: faer::MatRef<'_, f64>,
+    ) {
+        let n = index.len();
+        assert!(values.nrows() == n && values.ncols() == n, "dense block of the wrong size");
+        if self.values.len() >= SKIPPED as usize {
+            // Slots beyond u32: entry by entry.
+            for (b, &j) in index.iter().enumerate().filter(|(_, &j)| j != Self::SKIP) {
+                for (a, &i) in index.iter().enumerate().filter(|(_, &i)| i != Self::SKIP) {
+                    self.add_weighted(block, i, j, values[(a, b)]);
+                }
+            }
+            return;
+        }
+        let cache_key = (self.q_off, key);
+        let cached = self.block_slots.get(&cache_key).is_some_and(|b| b.index == index);
+        if !cached {
+            let slots = self.block_slots_at(index);
+            self.block_slots.insert(cache_key, BlockSlots { index: index.to_vec(), slots });
+        }
+        let table = &self.block_slots[&cache_key];
+        for (b, column_slots) in table.slots.chunks_exact(n.max(1)).enumerate() {
+            let column = values.col(b);
+            for (a, &slot) in column_slots.iter().enumerate() {
+                let v = column[a];
+                match slot {
+                    SKIPPED => {}
+                    NO_SLOT if v != 0.0 => {
+                        let (row, col) = (self.q_off + index[a], self.q_off + index[b]);
+                        self.miss.get_or_insert(PatternMiss { block, row, col });
+                    }
+                    NO_SLOT => {}
+                    s => self.values[s as usize] += v,
+                }
+            }
+        }
+    }
+
+    /// Index a dense block's row or column gets to be left out.
+    pub const SKIP: usize = usize::MAX;
+
+    /// The [`BlockSlots::slots`] of a dense block at local `index`.
+    fn block_slots_at(&self, index: &[usize]) -> Vec<u32> {
+        let mut slots = Vec::with_capacity(index.len() * index.len());
+        for &j in index {
+            for &i in index {
+                let slot = if i == Self::SKIP || j == Self::SKIP {
+                    SKIPPED
+                } else {
+                    let at = self.slot(self.q_off + i, self.q_off + j);
+                    // The caller checked that the slots fit below SKIPPED.
+                    at.map_or(NO_SLOT, |s| s as u32)
+                };
+                slots.push(slot);
+            }
+        }
+        slots
     }
 
     /// Adds a dense element matrix of `block`: `values` column-major,
@@ -477,5 +561,44 @@ mod tests {
             t.with_sequence(0, |t| assemble(t, &[(1, 2, 1.0)]));
             assert_eq!(t.miss(), Some(PatternMiss { block: Block::Stiffness, row: 1, col: 2 }));
         }
+    }
+
+    /// A dense block adds what its entries add one by one, skipped rows and columns
+    /// left out, on the first call, on a replay, and after its index set changed.
+    #[test]
+    fn a_dense_block_adds_what_its_entries_add() {
+        let values = faer::Mat::from_fn(3, 3, |i, j| (1 + 3 * j + i) as f64);
+        let plain_add = |index: [usize; 3]| {
+            let mut t = tangent();
+            t.reset([1.0; 4], 1.0);
+            for (b, &j) in index.iter().enumerate().filter(|(_, &j)| j != Tangent::SKIP) {
+                for (a, &i) in index.iter().enumerate().filter(|(_, &i)| i != Tangent::SKIP) {
+                    t.add_weighted(Block::Stiffness, i, j, values[(a, b)]);
+                }
+            }
+            entries(&t)
+        };
+        let mut t = tangent();
+        // The pattern holds (0, 2) and (2, 0): index [2, SKIP, 0] writes only those
+        // and the diagonal.
+        for index in [[2, Tangent::SKIP, 0], [2, Tangent::SKIP, 0], [0, Tangent::SKIP, 2]] {
+            t.reset([1.0; 4], 1.0);
+            t.add_weighted_block(Block::Stiffness, 5, &index, values.as_ref());
+            assert_eq!(entries(&t), plain_add(index), "{index:?}");
+            assert_eq!(t.miss(), None);
+        }
+        assert_eq!(entries(&t), [1.0, 0.0, 7.0, 0.0, 0.0, 0.0, 3.0, 0.0, 9.0]);
+    }
+
+    /// A nonzero entry of a dense block outside the pattern is a miss; a zero is not.
+    #[test]
+    fn a_dense_block_reports_entries_outside_the_pattern() {
+        let mut t = tangent();
+        let mut values = faer::Mat::<f64>::zeros(2, 2);
+        t.add_weighted_block(Block::Stiffness, 0, &[0, 1], values.as_ref());
+        assert_eq!(t.miss(), None);
+        values[(1, 0)] = 1.0;
+        t.add_weighted_block(Block::Stiffness, 0, &[0, 1], values.as_ref());
+        assert_eq!(t.miss(), Some(PatternMiss { block: Block::Stiffness, row: 1, col: 0 }));
     }
 }

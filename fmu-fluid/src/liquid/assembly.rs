@@ -1,6 +1,7 @@
 //! Where the Jacobian blocks of the liquid go: the integrator's [`dynamics::Tangent`]
 //! or plain triplets (static solves, eigen-analyses, tests).
 
+use super::walls::FIXED;
 use dynamics::{Block, Tangent};
 use nalgebra::DMatrix;
 
@@ -21,6 +22,18 @@ pub trait BlockSink {
     fn add_weighted(&mut self, i: usize, j: usize, value: f64) {
         debug_assert!(self.weights().is_some(), "add_weighted on a sink without weights");
         self.add(Block::Stiffness, i, j, value);
+    }
+
+    /// Adds the square block `values`, weighted as for [`BlockSink::add_weighted`], at
+    /// the indices `index` ([`FIXED`] ones left out); `key` names
+    /// the block (an element) for a sink that keeps its slots.
+    fn add_weighted_block(&mut self, key: usize, index: &[usize], values: faer::MatRef<'_, f64>) {
+        let _ = key;
+        for (b, &j) in index.iter().enumerate().filter(|(_, &j)| j != FIXED) {
+            for (a, &i) in index.iter().enumerate().filter(|(_, &i)| i != FIXED) {
+                self.add_weighted(i, j, values[(a, b)]);
+            }
+        }
     }
 
     /// Adds `values` of M, D and K (in that order) to entry (i, j).
@@ -52,6 +65,12 @@ impl BlockSink for Tangent {
     #[inline]
     fn add_weighted(&mut self, i: usize, j: usize, value: f64) {
         Tangent::add_weighted(self, Block::Stiffness, i, j, value);
+    }
+
+    fn add_weighted_block(&mut self, key: usize, index: &[usize], values: faer::MatRef<'_, f64>) {
+        // The liquid's FIXED is the sink's SKIP.
+        const _: () = assert!(FIXED == Tangent::SKIP);
+        Tangent::add_weighted_block(self, Block::Stiffness, key, index, values);
     }
 }
 

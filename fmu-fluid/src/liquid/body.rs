@@ -546,14 +546,13 @@ impl LiquidBody {
         let map = &self.element_free[el];
         let t = &self.work.tangent;
         let (k, d) = (&t.stiffness, &t.damping);
-        let weighted = t.form.weights().is_some();
+        if t.form.weights().is_some() {
+            sink.add_weighted_block(el, map, k.as_ref());
+            return;
+        }
         for (lj, &fj) in map.iter().enumerate().filter(|(_, &f)| f != FIXED) {
             for (li, &fi) in map.iter().enumerate().filter(|(_, &f)| f != FIXED) {
-                if weighted {
-                    sink.add_weighted(fi, fj, k[(li, lj)]);
-                } else {
-                    sink.add_mass_damping_stiffness(fi, fj, [0.0, d[(li, lj)], k[(li, lj)]]);
-                }
+                sink.add_mass_damping_stiffness(fi, fj, [0.0, d[(li, lj)], k[(li, lj)]]);
             }
         }
     }
