@@ -418,6 +418,19 @@ impl LiquidBody {
         }
     }
 
+    /// The contact forces' wrench on the liquid at the loaded coordinates.
+    fn contact_wrench(&mut self) -> Wrench {
+        let (w, mut total) = (&mut self.work, Wrench::default());
+        if let Some(c) = &self.contact {
+            for el in 0..self.mesh.element_count() {
+                self.mesh.gather(el, &w.e, &mut w.el_e);
+                self.mesh.gather(el, &w.e_dot, &mut w.el_v);
+                total += c.add_element_force(el, &w.el_e, &w.el_v, &mut w.el_q);
+            }
+        }
+        total
+    }
+
     /// r −= Q_int + Q_c, element by element.
     fn subtract_internal_forces(&mut self) -> Result<(), LiquidError> {
         let w = &mut self.work;
@@ -617,13 +630,21 @@ impl LiquidBody {
     /// The liquid's wrench on the tank at `x` (see [`super::wrench`]): the reaction of
     /// the fixed coordinates plus that of the contact forces.
     pub fn wrench(&mut self, x: &Point) -> Result<LiquidWrench, LiquidError> {
-        self.global_residual(x)?;
-        let dofs = &self.dofs;
-        let walls = match &self.ffr {
-            Some(b) => b.wall_wrench(&self.work.e, &self.work.r),
-            None => generalized_wrench(&self.work.e, &self.work.r, |g| dofs.is_fixed(g)),
+        let on_liquid = if self.ffr.is_none() && self.dofs.free_count() == self.dofs.global_count()
+        {
+            // Held by contact alone: the contact forces are the whole reaction, and
+            // they cost a tenth of the residual the fixed coordinates' reaction needs.
+            self.load(x)?;
+            self.contact_wrench()
+        } else {
+            self.global_residual(x)?;
+            let dofs = &self.dofs;
+            let walls = match &self.ffr {
+                Some(b) => b.wall_wrench(&self.work.e, &self.work.r),
+                None => generalized_wrench(&self.work.e, &self.work.r, |g| dofs.is_fixed(g)),
+            };
+            walls + self.work.contact_wrench
         };
-        let on_liquid = walls + self.work.contact_wrench;
         let tank = -on_liquid;
         let world = super::wrench::Wrench {
             force: self.motion.to_world(&tank.force),
