@@ -262,6 +262,10 @@ impl GeneralizedAlpha {
             p.since_restart += 1;
             p.theta = if p.inc.is_finite() && p.inc > 0.0 { inc / p.inc } else { f64::NAN };
             p.inc = inc;
+            if !np.verify_residual && self.work.c.is_empty() && p.theta < 1.0 && p.error() <= 1.0 {
+                self.reuse.record(stale_start, p.refactored, np.max_reuse_backoff);
+                return Ok(p.iterations);
+            }
         }
     }
 

@@ -53,6 +53,13 @@ pub struct NewtonParams {
     /// matrices. 0: every step tries the kept matrix, for systems whose matrix a
     /// replacement within the step makes current again (the ANCF liquid).
     pub max_reuse_backoff: u32,
+    /// Whether a step is accepted only after the residual at its last iterate was
+    /// evaluated and found within the tolerance too (default true). Off, an
+    /// unconstrained step is accepted as soon as the estimated error θ/(1 − θ)‖Δ‖ of
+    /// its last increment is within the tolerance (simplified Newton's test, Hairer &
+    /// Wanner IV.8), which saves one residual evaluation a step; for a model whose
+    /// residual check, measured, never overrules the estimate (the ANCF liquid).
+    pub verify_residual: bool,
 }
 
 impl Default for NewtonParams {
@@ -68,6 +75,7 @@ impl Default for NewtonParams {
             easy_iterations: 4,
             anderson_depth: 0,
             max_reuse_backoff: 64,
+            verify_residual: true,
         }
     }
 }

@@ -142,6 +142,10 @@ impl AncfSetup {
             anderson_depth: ANDERSON_DEPTH,
             rtol: self.tolerance,
             atol: self.tolerance,
+            // Measured on the lane change: the residual check at the converged iterate
+            // never overruled the increment's estimate (the same iterations and outputs
+            // to the bit without it), so the step skips that evaluation.
+            verify_residual: false,
             ..NewtonParams::default()
         };
         let newton = if self.reuse_jacobian {
