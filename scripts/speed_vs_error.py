@@ -6,9 +6,9 @@ braking (55 to 20 mph in 5 s, Sec. 2.9.1; scripts/braking.py's profile, 10 s).
 Every variant runs the same motion (scripts/lane_change.py's `signal`), at 10 ms
 communication steps unless its label gives a macro step H (fmpy holds the inputs over a
 step, so a longer H also samples the motion more coarsely). The reference is the ANCF
-liquid on the thesis's 48-element mesh with 5 ms internal steps (lane change) or 10 ms
-(braking: 10 and 20 ms gave identical lane changes, and the braking's Newton halvings
-set the sub-step). For each variant it prints the wall time (and its ratio to the rigid
+liquid on the thesis's 48-element mesh with a Newton tolerance of 1e-8 (fluid.fmu's
+default is 1e-6) and 5 ms internal steps (lane change) or 10 ms (braking: 10 and 20 ms
+gave identical lane changes, and the braking's Newton halvings set the sub-step). For each variant it prints the wall time (and its ratio to the rigid
 liquid's, measured in the same run) and the largest and the RMS error, over the run, of
 the liquid's centre of mass along the maneuver's axis and of the forces and the torque
 on the tank that the maneuver loads, each relative to the reference's largest excursion
@@ -34,6 +34,8 @@ from lane_change import MPH, WRENCH, lane_change, signal, simulate  # noqa: E402
 
 COM = ["liquid.com[1]", "liquid.com[2]", "liquid.com[3]"]
 STEP = 0.01  # s, the communication step unless a variant sets one
+# The reference's Newton tolerance: a hundredth of fluid.fmu's default (1e-6).
+REFERENCE_TOLERANCE = 1e-8
 
 
 def lane_change_motion(t):
@@ -61,6 +63,8 @@ FFR_MESH = {"mesh.n[1]": 14, "mesh.n[2]": 4, "mesh.n[3]": 2}
 VARIANTS = [
     ("ancf 6x4x2, h 10 ms", "ancf", {}, STEP),
     ("ancf 6x4x2, h 10 ms, kept matrix", "ancf", {"solver.reuse_jacobian": True}, STEP),
+    ("ancf 6x4x2, h 10 ms, kept matrix, tolerance 1e-8", "ancf",
+     {"solver.reuse_jacobian": True, "solver.tolerance": REFERENCE_TOLERANCE}, STEP),
     ("ancf 6x4x2, h 20 ms", "ancf", {"solver.step": 0.02}, STEP),
     ("ancf 6x4x2, h 10 ms, H 50 ms", "ancf", {}, 0.05),
     ("ancf 4x2x2, h 10 ms", "ancf", {"mesh.n[1]": 4, "mesh.n[2]": 2, "mesh.n[3]": 2}, STEP),
@@ -110,9 +114,10 @@ def main():
     t = np.arange(0.0, stop + STEP / 2, STEP)
     motion = signal(t, kinematics(t))
     variants = [v for v in VARIANTS if v[0] not in SKIP.get(args.maneuver, set())]
-    if reference_step != 0.01 and not args.quick:
-        variants.insert(0, (f"ancf 6x4x2, h {1e3 * reference_step:.0f} ms", "ancf",
-                            {"solver.step": reference_step}, STEP))
+    if not args.quick:
+        variants.insert(0, (f"ancf 6x4x2, h {1e3 * reference_step:.0f} ms, tolerance 1e-8",
+                            "ancf", {"solver.step": reference_step,
+                                     "solver.tolerance": REFERENCE_TOLERANCE}, STEP))
     runs = []
     for label, fidelity, start, step in variants:
         result, failure, wall, _ = simulate(args.fmu, fidelity, motion, WRENCH + COM, stop, step,
