@@ -250,15 +250,36 @@ fn fill_point(
     }
 }
 
-/// out += A + Π(B): Π transposes each 3×3 block (i, j).
+/// out += A + Π(B): Π transposes each 3×3 block (i, j). By column slices (the scratch
+/// has unit row stride), so that the plain part vectorizes and the swap is a 3 × 3
+/// transpose per block; indexed entry by entry it was 5 % of the lane change's run.
 fn add_plain_and_swapped(mut out: MatMut<'_, f64>, a: MatRef<'_, f64>, b: MatRef<'_, f64>) {
-    for col in 0..N {
-        let (j, bb) = (col / 3, col % 3);
-        for row in 0..N {
-            let (i, aa) = (row / 3, row % 3);
-            out[(row, col)] += a[(row, col)] + b[(3 * i + bb, 3 * j + aa)];
+    for j in 0..SHAPE_COUNT {
+        let swapped: [&[f64]; 3] = std::array::from_fn(|k| col_slice(b, 3 * j + k));
+        for bb in 0..3 {
+            let col = 3 * j + bb;
+            let plain = col_slice(a, col);
+            let target = col_slice_mut(out.as_mut(), col);
+            for (o, x) in target.iter_mut().zip(plain) {
+                *o += x;
+            }
+            for i in 0..SHAPE_COUNT {
+                for (aa, src) in swapped.iter().enumerate() {
+                    target[3 * i + aa] += src[3 * i + bb];
+                }
+            }
         }
     }
+}
+
+/// Column `c` of a matrix with unit row stride, as a slice.
+fn col_slice(m: MatRef<'_, f64>, c: usize) -> &[f64] {
+    m.col(c).try_as_col_major().expect("unit row stride").as_slice()
+}
+
+/// Column `c` of a matrix with unit row stride, as a mutable slice.
+fn col_slice_mut(m: MatMut<'_, f64>, c: usize) -> &mut [f64] {
+    m.col_mut(c).try_as_col_major_mut().expect("unit row stride").as_slice_mut()
 }
 
 /// out += C ⊗ I3 for the scalar 32×32 matrix C.
