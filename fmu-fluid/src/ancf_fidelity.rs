@@ -65,7 +65,7 @@ const REUSED_REFACTOR: u32 = 8;
 /// 0.2 % of its 45 mm swing off the 5 ms one), and loosening the tolerance from
 /// dynamics' default (1e-8 relative, 1e-10 absolute) to this left every output's
 /// error against the 5 ms run unchanged to the digits measured while halving the
-/// Newton iterations (docs/performance.md, "A Newton tolerance in metres").
+/// Newton iterations (docs/performance.md, "Real time reached").
 pub const NEWTON_TOLERANCE: f64 = 1e-6;
 
 /// Increments of a kept Newton matrix that Anderson acceleration combines. The
@@ -128,9 +128,9 @@ pub struct AncfSetup {
 
 impl AncfSetup {
     /// The integrator parameters: generalized-alpha with ρ∞ = [`RHO_INF`], steps
-    /// halved on a Newton failure down to step/1024 (then fmi2Discard), Newton
-    /// accelerated over [`ANDERSON_DEPTH`] increments, and the Newton matrix kept
-    /// across sub-steps only with `reuse_jacobian`.
+    /// halved on a Newton failure down to step/1024 (then fmi2Discard), Newton to
+    /// `tolerance`, accelerated over [`ANDERSON_DEPTH`] increments, and the Newton
+    /// matrix kept across sub-steps only with `reuse_jacobian`.
     fn integrator_params(&self) -> Result<Params, String> {
         if !(self.tolerance > 0.0 && self.tolerance <= 1e-2) {
             return Err(format!(

@@ -119,21 +119,24 @@ impl ElementQuadrature {
     /// v = ∫ det J dV0 \[m³\], the current volume (for the incompressibility error
     /// v/V0 − 1). Exact only to the rule's order; the penalty uses the same points.
     pub fn current_volume(&self, e: &ElementCoordinates) -> f64 {
-        self.chunks
-            .iter()
-            .map(|chunk| {
-                let det = chunk_determinants(chunk, e);
-                det.iter().zip(chunk.weights()).map(|(d, w)| d * w).sum::<f64>()
-            })
-            .sum()
+        self.volume_and_min_det(e).0
     }
 
     /// min over the points of det J \[1\]; ≤ 0 means the element is inverted there.
     pub fn min_det_deformation_gradient(&self, e: &ElementCoordinates) -> f64 {
-        self.chunks
-            .iter()
-            .flat_map(|chunk| chunk_determinants(chunk, e).into_iter().take(chunk.count()))
-            .fold(f64::INFINITY, f64::min)
+        self.volume_and_min_det(e).1
+    }
+
+    /// [`Self::current_volume`] and [`Self::min_det_deformation_gradient`] from one
+    /// pass over the points (the outputs need both at every communication point).
+    pub fn volume_and_min_det(&self, e: &ElementCoordinates) -> (f64, f64) {
+        let (mut volume, mut min_det) = (0.0, f64::INFINITY);
+        for chunk in &self.chunks {
+            let det = chunk_determinants(chunk, e);
+            volume += det.iter().zip(chunk.weights()).map(|(d, w)| d * w).sum::<f64>();
+            min_det = det.iter().take(chunk.count()).copied().fold(min_det, f64::min);
+        }
+        (volume, min_det)
     }
 
     /// ∂(det J)/∂e at point `q`, as the 3×32 matrix whose column i is ∂det J/∂ē_i (read

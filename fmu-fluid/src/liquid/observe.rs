@@ -56,9 +56,10 @@ impl LiquidBody {
         for el in 0..mesh.element_count() {
             mesh.gather(el, e, &mut el_e);
             let quad = &quads[mesh.class_of(el)];
-            v += quad.current_volume(&el_e);
+            let (volume, det) = quad.volume_and_min_det(&el_e);
+            v += volume;
             v0 += quad.reference_volume();
-            min_det = min_det.min(quad.min_det_deformation_gradient(&el_e));
+            min_det = min_det.min(det);
         }
         (v, v0, min_det)
     }
