@@ -18,6 +18,8 @@
 //! blocks (same sparsity), and the wrench gains its reaction −Σ F_p, −Σ r_p × F_p.
 //! Without one the body is exactly the walls-only body.
 
+use std::sync::Arc;
+
 use dynamics::{Block, Blocks, ModelError, Pattern, Point, System, Tangent};
 use nalgebra::{Matrix3, Vector3};
 
@@ -41,10 +43,13 @@ use crate::ancf::{ElementCoordinates, ElementQuadrature, COORDINATE_COUNT, SHAPE
 const WALL_TOLERANCE: f64 = 1e-9;
 
 /// One pass over a set of force points: its coefficients and one quadrature per class.
+/// The quadratures never change after the build, and a curved mesh has one class an
+/// element (megabytes of shape data): shared, so that fmi2DoStep's copy of the model
+/// for a failed step's rollback does not copy them.
 #[derive(Clone, Debug)]
 struct Pass {
     coefficients: InternalCoefficients,
-    quadratures: Vec<ElementQuadrature>,
+    quadratures: Arc<[ElementQuadrature]>,
 }
 
 /// Scratch of the evaluations (sized once).
@@ -122,7 +127,7 @@ impl FreeMap<'_> {
     }
 }
 
-fn quadratures(mesh: &Mesh, order: usize) -> Result<Vec<ElementQuadrature>, LiquidError> {
+fn quadratures(mesh: &Mesh, order: usize) -> Result<Arc<[ElementQuadrature]>, LiquidError> {
     mesh.classes().iter().map(|c| ElementQuadrature::new(c, order).map_err(Into::into)).collect()
 }
 
@@ -193,8 +198,12 @@ impl LiquidBody {
         }
         let passes = Self::passes(&mesh, &params)?;
         let rotation = RotationPenalty::new(&mesh, &passes[0].quadratures, params.rotation_penalty);
-        let max_points =
-            passes.iter().flat_map(|p| &p.quadratures).map(|q| q.points().len()).max().unwrap_or(1);
+        let max_points = passes
+            .iter()
+            .flat_map(|p| p.quadratures.iter())
+            .map(|q| q.points().len())
+            .max()
+            .unwrap_or(1);
         let element_free = (0..mesh.element_count())
             .map(|el| std::array::from_fn(|l| dofs.free_index(mesh.global_index(el, l))))
             .collect();
@@ -271,7 +280,7 @@ impl LiquidBody {
                 bulk_penalty: p.stabilization_penalty,
                 ..InternalCoefficients::default()
             };
-            let quadratures = passes[0].quadratures.clone();
+            let quadratures = Arc::clone(&passes[0].quadratures);
             passes.push(Pass { coefficients, quadratures });
         }
         Ok(passes)
