@@ -36,11 +36,11 @@ fn lateral_step(reuse_jacobian: bool) -> (Vec<f64>, dynamics::Stats) {
     (com, liquid.integrator_stats())
 }
 
-/// Measured (Anderson-accelerated Newton in both, `NEWTON_TOLERANCE` = 1e-6): 20
-/// factorizations against 47 (153 Newton iterations against 97); the centre of mass
-/// within 8.1e-7 m of the fresh run's, inside the Newton tolerance of 1 µm (1.0e-5 of
-/// its 77 mm excursion). At the old 1e-8 relative, 1e-10 m tolerance it was 33 against
-/// 64 and within 1.3e-9 m.
+/// Measured (Anderson-accelerated Newton in both, `NEWTON_TOLERANCE` = 1e-7): 21
+/// factorizations against 51 (209 Newton iterations against 126); the centre of mass
+/// within 1.6e-7 m of the fresh run's (2.1e-6 of its 77 mm excursion): two runs each
+/// within the tolerance of the step's solution differ by up to twice it. At the old
+/// 1e-8 relative, 1e-10 m tolerance it was 33 against 64 and within 1.3e-9 m.
 #[test]
 fn a_kept_matrix_saves_factorizations_and_finds_the_same_motion() {
     let (fresh, fresh_stats) = lateral_step(false);
@@ -50,7 +50,7 @@ fn a_kept_matrix_saves_factorizations_and_finds_the_same_motion() {
     let difference = fresh.iter().zip(&kept).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
     eprintln!("excursion {excursion:.3e} m, largest difference {difference:.3e} m");
     assert!(excursion > 5e-3, "the liquid moved: {excursion}");
-    assert!(difference < NEWTON_TOLERANCE, "{difference} m of {excursion} m");
+    assert!(difference < 2.0 * NEWTON_TOLERANCE, "{difference} m of {excursion} m");
     assert!(
         100 * kept_stats.factorizations < 55 * fresh_stats.factorizations,
         "kept {kept_stats:?}, fresh {fresh_stats:?}"
