@@ -172,6 +172,7 @@ def main():
     parser.add_argument("--solver-step", type=float, default=0.01, help="ancf internal step [s]")
     parser.add_argument("--contact-stiffness", type=float,
                         help="ancf: the wall's penalty stiffness K [Pa/m^1.5] (default: the FMU's)")
+    parser.add_argument("--fill", type=float, default=0.5, help="liquid depth over tank height")
     parser.add_argument("--plot", help="with --fidelity ancf: write a PNG of ancf beside rigid")
     args = parser.parse_args()
     if args.fidelity == "ancf" and args.out == parser.get_default("out"):
@@ -181,7 +182,7 @@ def main():
     t = np.arange(0.0, args.stop + args.step / 2, args.step / 10)
     motion = signal(t, braking(t, v0, v1, args.start, args.duration))
     outputs = WRENCH + ["liquid.com[1]", "liquid.com[2]", "liquid.com[3]"]
-    extra = {}
+    extra = {"fill": args.fill}
     if args.fidelity == "ancf":
         outputs += OBSERVABLES
         if args.contact_stiffness is not None:
@@ -213,7 +214,8 @@ def main():
         health(result)
     print(f"  wrote {out} ({len(result)} rows)")
     if args.plot:
-        rigid, *_ = simulate(args.fmu, "rigid", motion, outputs, args.stop, args.step)
+        rigid, *_ = simulate(args.fmu, "rigid", motion, outputs, args.stop, args.step,
+                             start_values={"fill": args.fill})
         a = braking(rigid["time"], v0, v1, args.start, args.duration)["tank.a[1]"]
         plot(args.plot, rigid, result, args, a)
     return 0 if failure is None else 1

@@ -99,6 +99,7 @@ def main():
     parser.add_argument("--step", type=float, default=0.005, help="communication step [s]")
     parser.add_argument("--fidelity", choices=["rigid", "ancf"], default="rigid")
     parser.add_argument("--solver-step", type=float, default=0.01, help="ancf internal step [s]")
+    parser.add_argument("--fill", type=float, default=0.5, help="liquid depth over tank height")
     parser.add_argument("--plot", help="with --fidelity ancf: write a PNG of ancf beside rigid")
     parser.add_argument("--plot-observables",
                         help="with --fidelity ancf: write a PNG of the force, energy, det J and volume")
@@ -114,7 +115,7 @@ def main():
         outputs += OBSERVABLES
 
     result, failure, wall, _ = simulate(args.fmu, args.fidelity, motion, outputs, args.stop, args.step,
-                                     args.solver_step)
+                                     args.solver_step, start_values={"fill": args.fill})
     out = pathlib.Path(args.out)
     mass = -result["wrench.f[3]"][0] / 9.81
     peak_lateral = np.abs(result["wrench.f[2]"]).max()
@@ -130,7 +131,8 @@ def main():
         observables(result, args)
     print(f"  wrote {out} ({len(result)} rows)")
     if args.plot:
-        rigid, *_ = simulate(args.fmu, "rigid", motion, outputs, args.stop, args.step)
+        rigid, *_ = simulate(args.fmu, "rigid", motion, outputs, args.stop, args.step,
+                             start_values={"fill": args.fill})
         plot(args.plot, rigid, result, args)
     if args.plot_observables:
         plot_observables(args.plot_observables, result, args)
