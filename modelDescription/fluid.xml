@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="tankslosh.fluid" guid="{eb370fea-4532-1bde-5c4a-61d43cc0cfa2}" description="Liquid cargo in a vehicle tank: takes the tank&apos;s motion, returns the wrench of the liquid on the tank" author="tankslosh" version="0.1.0" generationTool="tankslosh fmi2 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="tankslosh.fluid" guid="{3c5b3117-9993-be09-789f-17d90695ecdf}" description="Liquid cargo in a vehicle tank: takes the tank&apos;s motion, returns the wrench of the liquid on the tank" author="tankslosh" version="0.1.0" generationTool="tankslosh fmi2 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="fluid" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="2" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -311,7 +311,7 @@
     </ScalarVariable>
     <!-- 60 -->
     <ScalarVariable name="solver.tolerance" valueReference="53" description="ancf: Newton tolerance of each internal step, relative to the liquid&apos;s coordinates (positions in m, gradients), with the same value as the absolute part in m for coordinates near zero" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" max="0.01" start="1e-7"/>
+      <Real min="0.0" max="0.01" start="1e-6"/>
     </ScalarVariable>
     <!-- 61 -->
     <ScalarVariable name="solver.reuse_jacobian" valueReference="0" description="ancf: keep the Newton matrix across communication points (about 1.5 times faster in fmpy alone); a restored FMU state then replays to the Newton tolerance, not bit for bit, so leave it off under a master that rolls back" causality="parameter" variability="fixed" initial="exact">

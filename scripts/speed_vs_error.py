@@ -7,7 +7,7 @@ Every variant runs the same motion (scripts/lane_change.py's `signal`), at 10 ms
 communication steps unless its label gives a macro step H (fmpy holds the inputs over a
 step, so a longer H also samples the motion more coarsely). The reference is the ANCF
 liquid on the thesis's 48-element mesh with a Newton tolerance of 1e-8 (fluid.fmu's
-default is 1e-7) and 5 ms internal steps (lane change) or 10 ms (braking: 10 and 20 ms
+default is 1e-6) and 5 ms internal steps (lane change) or 10 ms (braking: 10 and 20 ms
 gave identical lane changes, and the braking's Newton halvings set the sub-step). For
 each variant it prints the wall time (and its ratio to the rigid liquid's, measured in
 the same run) and the largest and the RMS error, over the run, of the liquid's centre of
@@ -35,7 +35,7 @@ from lane_change import MPH, WRENCH, lane_change, signal, simulate  # noqa: E402
 
 COM = ["liquid.com[1]", "liquid.com[2]", "liquid.com[3]"]
 STEP = 0.01  # s, the communication step unless a variant sets one
-# The reference's Newton tolerance: a tenth of fluid.fmu's default (1e-7).
+# The reference's Newton tolerance: a hundredth of fluid.fmu's default (1e-6).
 REFERENCE_TOLERANCE = 1e-8
 
 

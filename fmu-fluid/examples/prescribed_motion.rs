@@ -5,7 +5,7 @@
 //!
 //! ```sh
 //! cargo run --release -p fmu-fluid --features export --example prescribed_motion -- \
-//!     MOTION.csv OUT.csv [--start 0] [--stop 1] [--interval 0.01] [--mesh 6,4,2] [--solver-step 0.01] [--tolerance 1e-6] [--modes 0] [--friction 0.5] [--reuse-jacobian] [--ffr] [--rotation-penalty 1e4]
+//!     MOTION.csv OUT.csv [--start 0] [--stop 1] [--interval 0.01] [--mesh 6,4,2] [--solver-step 0.01] [--tolerance 1e-7] [--fill 0.5] [--modes 0] [--friction 0.5] [--reuse-jacobian] [--ffr] [--rotation-penalty 1e4]
 //! ```
 //!
 //! MOTION.csv is a CSV of the FMI cross-check rules (fmpy's `write_csv`): a `time` column
@@ -156,6 +156,7 @@ struct Options {
     mesh: [usize; 3],
     solver_step: f64,
     tolerance: f64,
+    fill: f64,
     modes: usize,
     friction: f64,
     reuse_jacobian: bool,
@@ -175,6 +176,7 @@ fn options() -> Result<Options, Box<dyn Error>> {
         mesh: [6, 4, 2],
         solver_step: 0.01,
         tolerance: NEWTON_TOLERANCE,
+        fill: 0.5,
         modes: 0,
         friction: ContactParams::default().friction,
         reuse_jacobian: false,
@@ -197,6 +199,7 @@ fn options() -> Result<Options, Box<dyn Error>> {
             "--interval" => o.interval = value()?.parse()?,
             "--solver-step" => o.solver_step = value()?.parse()?,
             "--tolerance" => o.tolerance = value()?.parse()?,
+            "--fill" => o.fill = value()?.parse()?,
             "--modes" => o.modes = value()?.parse()?,
             "--friction" => o.friction = value()?.parse()?,
             "--rotation-penalty" => o.rotation_penalty = value()?.parse()?,
@@ -242,7 +245,7 @@ fn main() -> Result<(), Box<dyn Error>> {
     let setup = AncfSetup {
         coordinates: o.coordinates,
         shape: TankShape::truck(),
-        fill: 0.5,
+        fill: o.fill,
         counts: o.mesh,
         params: o.coordinates.liquid_params(LiquidParams::default(), o.rotation_penalty),
         contact: ContactParams { friction: o.friction, ..ContactParams::default() },

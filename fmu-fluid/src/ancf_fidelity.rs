@@ -60,16 +60,17 @@ pub const CONTACT_SETTLE_SHIFTS: [f64; 3] = [1e4, 1e5, 1e6];
 const REUSED_REFACTOR: u32 = 8;
 
 /// Default Newton tolerance of the liquid's steps (`solver.tolerance`), relative to
-/// its coordinates, and in metres (gradient units) for those near zero: 0.1 µm on a
-/// tank of metres. The step's truncation error is a thousand times larger (the 10 ms
+/// its coordinates, and in metres (gradient units) for those near zero: 1 µm on a
+/// tank of metres. The step's truncation error is a hundred times larger (the 10 ms
 /// lane change is 0.2 % of its 45 mm swing off the 5 ms one). Measured against
 /// dynamics' default (1e-8 relative, 1e-10 absolute), every output's error against
-/// the 5 ms run stayed the same to the digits shown, and the Newton iterations fell
-/// from 3,761 to 2,379 on the lane change. Looser is not faster everywhere: at 1e-6
-/// the lane change takes 1,988 iterations, but the braking's impacts reject more
-/// steps (233 against 137 at 1e-7; the absolute part does it), and costs a third more
-/// (docs/performance.md, "Real time reached").
-pub const NEWTON_TOLERANCE: f64 = 1e-7;
+/// the 5 ms run stayed the same to the digits shown, and the lane change's Newton
+/// iterations fell from 3,761 to 1,988. Every hard case of docs/validation.md ran to
+/// its end at 1e-6; at 1e-7 the shallow (fill 0.1) braking did not (fmi2Discard at
+/// the impact on the head, 2.9 s). The half-full braking is slower at 1e-6 than at
+/// 1e-7 or 1e-8 (more steps rejected at its impacts; docs/performance.md, "Real time
+/// reached").
+pub const NEWTON_TOLERANCE: f64 = 1e-6;
 
 /// Increments of a kept Newton matrix that Anderson acceleration combines. The
 /// prescribed lane change measured 2 as good as 3 or 4 (Newton iterations within

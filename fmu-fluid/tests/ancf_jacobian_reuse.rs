@@ -36,11 +36,12 @@ fn lateral_step(reuse_jacobian: bool) -> (Vec<f64>, dynamics::Stats) {
     (com, liquid.integrator_stats())
 }
 
-/// Measured (Anderson-accelerated Newton in both, `NEWTON_TOLERANCE` = 1e-7): 21
-/// factorizations against 51 (209 Newton iterations against 126); the centre of mass
-/// within 1.6e-7 m of the fresh run's (2.1e-6 of its 77 mm excursion): two runs each
-/// within the tolerance of the step's solution differ by up to twice it. At the old
-/// 1e-8 relative, 1e-10 m tolerance it was 33 against 64 and within 1.3e-9 m.
+/// Measured (Anderson-accelerated Newton in both, `NEWTON_TOLERANCE` = 1e-6): 20
+/// factorizations against 47 (153 Newton iterations against 97); the centre of mass
+/// within 8.1e-7 m of the fresh run's (1.0e-5 of its 77 mm excursion): two runs each
+/// within the tolerance of the step's solution differ by up to twice it (1.6e-7 m at
+/// 1e-7). At the old 1e-8 relative, 1e-10 m tolerance it was 33 against 64 and within
+/// 1.3e-9 m.
 #[test]
 fn a_kept_matrix_saves_factorizations_and_finds_the_same_motion() {
     let (fresh, fresh_stats) = lateral_step(false);

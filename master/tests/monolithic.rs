@@ -16,8 +16,8 @@ use std::path::Path;
 
 /// The truck with the half-full tank on a coarse ANCF mesh, lane change starting at
 /// once, macro step `step`, until `stop`. The liquid's Newton tolerance is 1e-9, not
-/// fluid.fmu's 1e-7, so that at H = h the coupled run matches the monolithic one to
-/// the coupling's tolerance rather than to the liquid's 0.1 µm.
+/// fluid.fmu's 1e-6, so that at H = h the coupled run matches the monolithic one to
+/// the coupling's tolerance rather than to the liquid's 1 µm.
 fn truck_scene(step: f64, stop: f64) -> String {
     format!(
         "[[fmu]]\nname = \"vehicle\"\npath = {v:?}\n[fmu.parameters]\nvehicle = \"truck\"\n\
