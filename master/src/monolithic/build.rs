@@ -76,7 +76,7 @@ fn copy_ports<A: Model, B: Model>(ports: &[(&str, usize)], from: &Values, to: &m
 }
 
 /// Which participant runs which of our models, by GUID.
-fn find_ours(plan: &Plan) -> Result<(usize, usize), String> {
+pub(super) fn find_ours(plan: &Plan) -> Result<(usize, usize), String> {
     let (mut fluid, mut vehicle) = (None, None);
     for (i, p) in plan.participants.iter().enumerate() {
         let guid = &p.fmu.description().guid;

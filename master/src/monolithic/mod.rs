@@ -53,8 +53,10 @@ pub fn run(plan: &Plan, opts: &Options) -> Outcome {
     out
 }
 
-/// The connections must be the tank port, each way.
+/// The FMUs must be ours (first: a stale build's GUID would fail every link below)
+/// and the connections the tank port, each way.
 fn check_links(plan: &Plan) -> Result<(), String> {
+    build::find_ours(plan)?;
     let fluid_guid = &<fluid::FluidModel as fmi2::slave::Model>::info().guid;
     let is_fluid = |p: usize| plan.participants[p].fmu.description().guid == *fluid_guid;
     for l in &plan.links {
