@@ -5,7 +5,7 @@
 //!
 //! ```sh
 //! cargo run --release -p fmu-fluid --features export --example prescribed_motion -- \
-//!     MOTION.csv OUT.csv [--start 0] [--stop 1] [--interval 0.01] [--mesh 6,4,2] [--solver-step 0.01] [--tolerance 1e-7] [--fill 0.5] [--modes 0] [--friction 0.5] [--reuse-jacobian] [--ffr] [--rotation-penalty 1e4]
+//!     MOTION.csv OUT.csv [--start 0] [--stop 1] [--interval 0.01] [--mesh 6,4,2] [--solver-step 0.01] [--tolerance 1e-6] [--fill 0.5] [--modes 0] [--friction 0.5] [--reuse-jacobian] [--ffr] [--rotation-penalty 1e4]
 //! ```
 //!
 //! MOTION.csv is a CSV of the FMI cross-check rules (fmpy's `write_csv`): a `time` column

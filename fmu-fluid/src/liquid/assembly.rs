@@ -25,10 +25,9 @@ pub trait BlockSink {
     }
 
     /// Adds the square block `values`, weighted as for [`BlockSink::add_weighted`], at
-    /// the indices `index` ([`FIXED`] ones left out); `key` names
-    /// the block (an element) for a sink that keeps its slots.
-    fn add_weighted_block(&mut self, key: usize, index: &[usize], values: faer::MatRef<'_, f64>) {
-        let _ = key;
+    /// the indices `index` ([`FIXED`] ones left out); `key` names the block (an
+    /// element) for a sink that keeps its slots.
+    fn add_weighted_block(&mut self, _key: usize, index: &[usize], values: faer::MatRef<'_, f64>) {
         for (b, &j) in index.iter().enumerate().filter(|(_, &j)| j != FIXED) {
             for (a, &i) in index.iter().enumerate().filter(|(_, &i)| i != FIXED) {
                 self.add_weighted(i, j, values[(a, b)]);

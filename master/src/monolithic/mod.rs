@@ -56,9 +56,8 @@ pub fn run(plan: &Plan, opts: &Options) -> Outcome {
 /// The FMUs must be ours (first: a stale build's GUID would fail every link below)
 /// and the connections the tank port, each way.
 fn check_links(plan: &Plan) -> Result<(), String> {
-    build::find_ours(plan)?;
-    let fluid_guid = &<fluid::FluidModel as fmi2::slave::Model>::info().guid;
-    let is_fluid = |p: usize| plan.participants[p].fmu.description().guid == *fluid_guid;
+    let (fluid, _) = build::find_ours(plan)?;
+    let is_fluid = |p: usize| p == fluid;
     for l in &plan.links {
         let (from, to) = (&l.from, &l.to);
         let same = from.name == to.name;
