@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="tankslosh.fluid" guid="{3c5b3117-9993-be09-789f-17d90695ecdf}" description="Liquid cargo in a vehicle tank: takes the tank&apos;s motion, returns the wrench of the liquid on the tank" author="tankslosh" version="0.1.0" generationTool="tankslosh fmi2 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="tankslosh.fluid" guid="{5569ed9a-dd15-294c-c454-bfd51fe8fe36}" description="Liquid cargo in a vehicle tank: takes the tank&apos;s motion, returns the wrench of the liquid on the tank" author="tankslosh" version="0.1.0" generationTool="tankslosh fmi2 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="fluid" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="2" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -294,54 +294,62 @@
       <Real unit="Pa" min="0.0" start="100000000.0"/>
     </ScalarVariable>
     <!-- 56 -->
-    <ScalarVariable name="liquid.rotation_penalty" valueReference="49" description="ancf-ffr: irrotationality penalty k_r of k_r/2 int |skew F|^2 dV0, which holds the one-pressure-an-element ANCF/FFR liquid statically stable (below about 1e4 Pa it is not on fine meshes; above, its sloshing stiffens)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Pa" min="0.0" start="10000.0"/>
+    <ScalarVariable name="liquid.rotation_penalty" valueReference="49" description="ancf-ffr: irrotationality penalty k_r of k_r/2 int |skew F|^2 dV0, a study (it resists the liquid&apos;s turn in a round tank)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" min="0.0" start="0.0"/>
     </ScalarVariable>
     <!-- 57 -->
-    <ScalarVariable name="liquid.viscosity" valueReference="50" description="ancf: dynamic viscosity of the Navier-Stokes stress (water: 1e-3)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Pa.s" min="0.0" start="0.001"/>
+    <ScalarVariable name="liquid.node_rotation_penalty" valueReference="50" description="ancf-ffr: holds each node&apos;s gradient rotation to its elements&apos; (with one pressure an element, the hydrostatic prestress makes the nodes&apos; own turns unstable without it)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" min="0.0" start="100000.0"/>
     </ScalarVariable>
     <!-- 58 -->
-    <ScalarVariable name="contact.stiffness" valueReference="51" description="ancf, curved tanks: penalty stiffness K of the wall traction K d^1.5, in Pa/m^1.5 (0.4 mm under the half-full truck tank&apos;s 8 kPa)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="1000000000.0"/>
+    <ScalarVariable name="liquid.hourglass_penalty" valueReference="51" description="ancf-ffr: hourglass penalty on the node positions (the prestress makes hourglass modes unstable without it; larger values stiffen the sloshing)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" min="0.0" start="100.0"/>
     </ScalarVariable>
     <!-- 59 -->
-    <ScalarVariable name="contact.friction" valueReference="52" description="ancf, curved tanks: Coulomb friction coefficient between liquid and wall (thesis Sec. 3.3.1: 0.5)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="0.5"/>
+    <ScalarVariable name="liquid.viscosity" valueReference="52" description="ancf: dynamic viscosity of the Navier-Stokes stress (water: 1e-3)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa.s" min="0.0" start="0.001"/>
     </ScalarVariable>
     <!-- 60 -->
-    <ScalarVariable name="solver.tolerance" valueReference="53" description="ancf: Newton tolerance of each internal step, relative to the liquid&apos;s coordinates (positions in m, gradients), with the same value as the absolute part in m for coordinates near zero" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" max="0.01" start="1e-6"/>
+    <ScalarVariable name="contact.stiffness" valueReference="53" description="ancf, curved tanks: penalty stiffness K of the wall traction K d^1.5, in Pa/m^1.5 (0.4 mm under the half-full truck tank&apos;s 8 kPa)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.0" start="1000000000.0"/>
     </ScalarVariable>
     <!-- 61 -->
+    <ScalarVariable name="contact.friction" valueReference="54" description="ancf, curved tanks: Coulomb friction coefficient between liquid and wall (thesis Sec. 3.3.1: 0.5)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.0" start="0.5"/>
+    </ScalarVariable>
+    <!-- 62 -->
+    <ScalarVariable name="solver.tolerance" valueReference="55" description="ancf: Newton tolerance of each internal step, relative to the liquid&apos;s coordinates (positions in m, gradients), with the same value as the absolute part in m for coordinates near zero" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.0" max="0.01" start="1e-6"/>
+    </ScalarVariable>
+    <!-- 63 -->
     <ScalarVariable name="solver.reuse_jacobian" valueReference="0" description="ancf: keep the Newton matrix across communication points (about 1.5 times faster in fmpy alone); a restored FMU state then replays to the Newton tolerance, not bit for bit, so leave it off under a master that rolls back" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
-    <!-- 62 -->
-    <ScalarVariable name="liquid.volume_error" valueReference="54" description="Relative volume error v/V0 - 1 of the liquid (0 for rigid)" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
-    <!-- 63 -->
-    <ScalarVariable name="liquid.min_det_j" valueReference="55" description="Smallest element Jacobian determinant det J at the penalty points (1 for rigid)" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
     <!-- 64 -->
-    <ScalarVariable name="liquid.kinetic_energy" valueReference="56" description="Kinetic energy of the liquid relative to the tank frame (0 for rigid)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="J"/>
+    <ScalarVariable name="liquid.volume_error" valueReference="56" description="Relative volume error v/V0 - 1 of the liquid (0 for rigid)" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- 65 -->
+    <ScalarVariable name="liquid.min_det_j" valueReference="57" description="Smallest element Jacobian determinant det J at the penalty points (1 for rigid)" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <!-- 66 -->
+    <ScalarVariable name="liquid.kinetic_energy" valueReference="58" description="Kinetic energy of the liquid relative to the tank frame (0 for rigid)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <!-- 67 -->
     <ScalarVariable name="solver.steps" valueReference="6" description="ancf: internal sub-steps taken" causality="output" variability="discrete" initial="calculated">
       <Integer min="0"/>
     </ScalarVariable>
-    <!-- 66 -->
+    <!-- 68 -->
     <ScalarVariable name="solver.rejections" valueReference="7" description="ancf: internal sub-steps rejected and retried at half the size" causality="output" variability="discrete" initial="calculated">
       <Integer min="0"/>
     </ScalarVariable>
-    <!-- 67 -->
+    <!-- 69 -->
     <ScalarVariable name="solver.newton_iterations" valueReference="8" description="ancf: Newton iterations" causality="output" variability="discrete" initial="calculated">
       <Integer min="0"/>
     </ScalarVariable>
-    <!-- 68 -->
+    <!-- 70 -->
     <ScalarVariable name="solver.factorizations" valueReference="9" description="ancf: Jacobian evaluations and sparse LU factorizations" causality="output" variability="discrete" initial="calculated">
       <Integer min="0"/>
     </ScalarVariable>
@@ -357,24 +365,24 @@
       <Unknown index="38" dependencies=""/>
       <Unknown index="39" dependencies=""/>
       <Unknown index="40" dependencies=""/>
-      <Unknown index="62" dependencies=""/>
-      <Unknown index="63" dependencies=""/>
       <Unknown index="64" dependencies=""/>
       <Unknown index="65" dependencies=""/>
       <Unknown index="66" dependencies=""/>
       <Unknown index="67" dependencies=""/>
       <Unknown index="68" dependencies=""/>
+      <Unknown index="69" dependencies=""/>
+      <Unknown index="70" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="32" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61"/>
-      <Unknown index="33" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61"/>
-      <Unknown index="34" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61"/>
-      <Unknown index="35" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61"/>
-      <Unknown index="36" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61"/>
-      <Unknown index="37" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61"/>
-      <Unknown index="38" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 50 51 52 53 54 55 56 57 58 59 60 61"/>
-      <Unknown index="39" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 50 51 52 53 54 55 56 57 58 59 60 61"/>
-      <Unknown index="40" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 50 51 52 53 54 55 56 57 58 59 60 61"/>
+      <Unknown index="32" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
+      <Unknown index="33" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
+      <Unknown index="34" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
+      <Unknown index="35" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
+      <Unknown index="36" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
+      <Unknown index="37" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
+      <Unknown index="38" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
+      <Unknown index="39" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
+      <Unknown index="40" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
       <Unknown index="41" dependencies="2 3 4 5 6 7"/>
       <Unknown index="42" dependencies="2 3 4 5 6 7 8 9"/>
       <Unknown index="43" dependencies="2 3 4 5 6 7 8 9"/>
@@ -384,13 +392,13 @@
       <Unknown index="47" dependencies="2 3 4 5 6 7 8 9"/>
       <Unknown index="48" dependencies="2 3 4 5 6 7 8 9"/>
       <Unknown index="49" dependencies="2 3 4 5 6 7 8 9"/>
-      <Unknown index="62" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 50 51 52 53 54 55 56 57 58 59 60 61"/>
-      <Unknown index="63" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 50 51 52 53 54 55 56 57 58 59 60 61"/>
-      <Unknown index="64" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 50 51 52 53 54 55 56 57 58 59 60 61"/>
-      <Unknown index="65" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 50 51 52 53 54 55 56 57 58 59 60 61"/>
-      <Unknown index="66" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 50 51 52 53 54 55 56 57 58 59 60 61"/>
-      <Unknown index="67" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 50 51 52 53 54 55 56 57 58 59 60 61"/>
-      <Unknown index="68" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 50 51 52 53 54 55 56 57 58 59 60 61"/>
+      <Unknown index="64" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
+      <Unknown index="65" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
+      <Unknown index="66" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
+      <Unknown index="67" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
+      <Unknown index="68" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
+      <Unknown index="69" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
+      <Unknown index="70" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -5,7 +5,7 @@
 //!
 //! ```sh
 //! cargo run --release -p fmu-fluid --features export --example prescribed_motion -- \
-//!     MOTION.csv OUT.csv [--start 0] [--stop 1] [--interval 0.01] [--mesh 6,4,2] [--solver-step 0.01] [--tolerance 1e-6] [--fill 0.5] [--modes 0] [--friction 0.5] [--reuse-jacobian] [--ffr] [--rotation-penalty 1e4]
+//!     MOTION.csv OUT.csv [--start 0] [--stop 1] [--interval 0.01] [--mesh 6,4,2] [--solver-step 0.01] [--tolerance 1e-6] [--fill 0.5] [--modes 0] [--friction 0.5] [--reuse-jacobian] [--ffr] [--rotation-penalty 0] [--node-rotation-penalty 1e5] [--hourglass-penalty 1e2]
 //! ```
 //!
 //! MOTION.csv is a CSV of the FMI cross-check rules (fmpy's `write_csv`): a `time` column
@@ -30,10 +30,11 @@ use std::error::Error;
 use std::fmt::Write as _;
 use std::time::Instant;
 
-use fluid::ancf_fidelity::{AncfLiquid, AncfOutputs, AncfSetup, Coordinates, NEWTON_TOLERANCE};
+use fluid::ancf_fidelity::{
+    AncfLiquid, AncfOutputs, AncfSetup, Coordinates, FfrPenalties, FFR_PENALTIES, NEWTON_TOLERANCE,
+};
 use fluid::liquid::{ContactParams, LiquidParams, TankMotion};
 use fluid::tank::TankShape;
-use fluid::variables::FFR_ROTATION_PENALTY;
 use nalgebra::{Quaternion, UnitQuaternion, Vector3};
 
 /// The inputs the liquid sees, in the order of [`motion`], with the FMU's start values.
@@ -161,7 +162,7 @@ struct Options {
     friction: f64,
     reuse_jacobian: bool,
     coordinates: Coordinates,
-    rotation_penalty: f64,
+    penalties: FfrPenalties,
 }
 
 fn options() -> Result<Options, Box<dyn Error>> {
@@ -181,7 +182,7 @@ fn options() -> Result<Options, Box<dyn Error>> {
         friction: ContactParams::default().friction,
         reuse_jacobian: false,
         coordinates: Coordinates::Ancf,
-        rotation_penalty: FFR_ROTATION_PENALTY,
+        penalties: FFR_PENALTIES,
     };
     while let Some(a) = args.next() {
         if a == "--reuse-jacobian" {
@@ -202,7 +203,9 @@ fn options() -> Result<Options, Box<dyn Error>> {
             "--fill" => o.fill = value()?.parse()?,
             "--modes" => o.modes = value()?.parse()?,
             "--friction" => o.friction = value()?.parse()?,
-            "--rotation-penalty" => o.rotation_penalty = value()?.parse()?,
+            "--rotation-penalty" => o.penalties.rotation = value()?.parse()?,
+            "--node-rotation-penalty" => o.penalties.node_rotation = value()?.parse()?,
+            "--hourglass-penalty" => o.penalties.hourglass = value()?.parse()?,
             "--mesh" => {
                 let n: Vec<usize> =
                     value()?.split(',').map(str::parse).collect::<Result<_, _>>()?;
@@ -247,7 +250,7 @@ fn main() -> Result<(), Box<dyn Error>> {
         shape: TankShape::truck(),
         fill: o.fill,
         counts: o.mesh,
-        params: o.coordinates.liquid_params(LiquidParams::default(), o.rotation_penalty),
+        params: o.coordinates.liquid_params(LiquidParams::default(), o.penalties),
         contact: ContactParams { friction: o.friction, ..ContactParams::default() },
         step: o.solver_step,
         tolerance: o.tolerance,

@@ -33,7 +33,7 @@ use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 use dynamics::{GeneralizedAlpha, LinearSolver, Params, State, System};
-use fluid::ancf_fidelity::RHO_INF;
+use fluid::ancf_fidelity::{Coordinates, FfrPenalties, FFR_PENALTIES, RHO_INF};
 use fluid::liquid::{
     potential::ForcedBox, settle, BoxMesh, LiquidBody, LiquidParams, SettleParams, WallConditions,
     NODE_DOFS,
@@ -174,7 +174,12 @@ fn body(
         LiquidParams { rotation_penalty: study.rotation_penalty, ..LiquidParams::default() };
     let body = match kind {
         Kind::Ancf => LiquidBody::box_tank(&block, params)?,
-        Kind::Ffr(conditions) => LiquidBody::box_tank_ffr(&block, params, conditions)?,
+        Kind::Ffr(conditions) => {
+            // fluid.fmu's ancf-ffr element: one pressure an element, stabilized.
+            let penalties = FfrPenalties { rotation: study.rotation_penalty, ..FFR_PENALTIES };
+            let params = Coordinates::AncfFfr.liquid_params(params, penalties);
+            LiquidBody::box_tank_ffr(&block, params, conditions)?
+        }
     };
     Ok((body, block))
 }

@@ -87,17 +87,47 @@ pub enum Coordinates {
     AncfFfr,
 }
 
+/// The moduli \[Pa\] of the penalties that hold the ANCF/FFR liquid statically stable
+/// ([`crate::liquid::stabilization`]) and of the irrotationality study.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FfrPenalties {
+    /// ½ k_r ∫ |skew F|² ([`crate::liquid::rotation`]): off; it resists the liquid's
+    /// turn in a round tank (the steady 0.3 g tilt 36 % short at 1e4 Pa).
+    pub rotation: f64,
+    /// Node rotation k_n: 1e5 Pa. From 1e5 to 1e7 Pa the box's first mode moves by
+    /// under 0.01 % (`liquid_sloshing_frequency`); below 1e5, unstable modes return.
+    pub node_rotation: f64,
+    /// Hourglass k_h: 1e2 Pa. 1e1 leaves unstable modes on the box at depth 0.5 m,
+    /// 3e1 does not; the stiffening grows with it (+0.30 % at 1e2, +0.68 % at 1e3 on
+    /// 16 × 1 × 8).
+    pub hourglass: f64,
+}
+
+/// fluid.fmu's defaults of the ancf-ffr penalties.
+pub const FFR_PENALTIES: FfrPenalties =
+    FfrPenalties { rotation: 0.0, node_rotation: 1e5, hourglass: 1e2 };
+
+impl Default for FfrPenalties {
+    fn default() -> Self {
+        FFR_PENALTIES
+    }
+}
+
 impl Coordinates {
     /// The element's parameters from the material ones (`base`): ANCF takes them as
     /// they are. The ANCF/FFR gradients only turn, and the pointwise penalty locks
     /// them (docs/validation.md), so they get one pressure an element, held statically
-    /// stable by the irrotationality penalty `rotation_penalty` \[Pa\].
-    pub fn liquid_params(self, base: LiquidParams, rotation_penalty: f64) -> LiquidParams {
+    /// stable by the `penalties`.
+    pub fn liquid_params(self, base: LiquidParams, penalties: FfrPenalties) -> LiquidParams {
         match self {
             Coordinates::Ancf => base,
-            Coordinates::AncfFfr => {
-                LiquidParams { pressure: PressureSpace::Constant, rotation_penalty, ..base }
-            }
+            Coordinates::AncfFfr => LiquidParams {
+                pressure: PressureSpace::Constant,
+                rotation_penalty: penalties.rotation,
+                node_rotation_penalty: penalties.node_rotation,
+                hourglass_penalty: penalties.hourglass,
+                ..base
+            },
         }
     }
 }

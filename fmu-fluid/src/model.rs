@@ -14,7 +14,7 @@ use fmi2::slave::{
 use nalgebra::{Quaternion, UnitQuaternion, Vector3};
 use num_dual::Dual2_64;
 
-use crate::ancf_fidelity::{AdvanceError, AncfLiquid, AncfSetup, Coordinates};
+use crate::ancf_fidelity::{AdvanceError, AncfLiquid, AncfSetup, Coordinates, FfrPenalties};
 use crate::liquid::{self, ContactParams, LiquidParams};
 use crate::rigid::{wrench, TankMotion, Wrench};
 use crate::tank::{MassProperties, TankShape};
@@ -38,6 +38,8 @@ struct Ports {
     modes: u32,
     bulk_modulus: u32,
     rotation_penalty: u32,
+    node_rotation_penalty: u32,
+    hourglass_penalty: u32,
     viscosity: u32,
     contact_stiffness: u32,
     contact_friction: u32,
@@ -89,6 +91,8 @@ fn ports() -> &'static Ports {
             modes: t.integer_vr("liquid.modes"),
             bulk_modulus: t.real_vr("liquid.bulk_modulus"),
             rotation_penalty: t.real_vr("liquid.rotation_penalty"),
+            node_rotation_penalty: t.real_vr("liquid.node_rotation_penalty"),
+            hourglass_penalty: t.real_vr("liquid.hourglass_penalty"),
             viscosity: t.real_vr("liquid.viscosity"),
             contact_stiffness: t.real_vr("contact.stiffness"),
             contact_friction: t.real_vr("contact.friction"),
@@ -154,7 +158,12 @@ fn ancf_setup(
         viscosity: r(p.viscosity),
         ..LiquidParams::default()
     };
-    let params = coordinates.liquid_params(material, r(p.rotation_penalty));
+    let penalties = FfrPenalties {
+        rotation: r(p.rotation_penalty),
+        node_rotation: r(p.node_rotation_penalty),
+        hourglass: r(p.hourglass_penalty),
+    };
+    let params = coordinates.liquid_params(material, penalties);
     params.validate().map_err(|e| ModelError::Invalid(e.to_string()))?;
     let step = r(p.solver_step);
     if !(step.is_finite() && step > 0.0) {

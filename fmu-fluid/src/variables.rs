@@ -7,7 +7,7 @@ use std::sync::OnceLock;
 use fmi2::description::{Causality, DefaultExperiment, EnumerationType, Variability};
 use fmi2::slave::{leak, Capabilities, Depends, ModelInfo, Var, VarType, VariableTable};
 
-use crate::ancf_fidelity::NEWTON_TOLERANCE;
+use crate::ancf_fidelity::{FFR_PENALTIES, NEWTON_TOLERANCE};
 use crate::liquid::{ContactParams, LiquidParams};
 use crate::tank::TankShape;
 
@@ -108,11 +108,6 @@ fn parameters() -> Vec<Var> {
     v
 }
 
-/// Default `liquid.rotation_penalty` of ancf-ffr \[Pa\]: the smallest round value that
-/// left no statically unstable mode on the box meshes up to 16 × 1 × 8 at depths
-/// 0.2–0.8 m (`liquid_sloshing_frequency`, `ffr_rotation_penalty_table`).
-pub const FFR_ROTATION_PENALTY: f64 = 1e4;
-
 /// Parameters of the ancf and ancf-ffr fidelities (ignored by rigid).
 fn ancf_parameters() -> Vec<Var> {
     let defaults = LiquidParams::default();
@@ -151,9 +146,23 @@ fn ancf_parameters() -> Vec<Var> {
         .range(Some(0.0), None),
         Var::parameter(
             "liquid.rotation_penalty",
-            "ancf-ffr: irrotationality penalty k_r of k_r/2 int |skew F|^2 dV0, which holds the one-pressure-an-element ANCF/FFR liquid statically stable (below about 1e4 Pa it is not on fine meshes; above, its sloshing stiffens)",
+            "ancf-ffr: irrotationality penalty k_r of k_r/2 int |skew F|^2 dV0, a study (it resists the liquid's turn in a round tank)",
             "Pa",
-            FFR_ROTATION_PENALTY,
+            FFR_PENALTIES.rotation,
+        )
+        .range(Some(0.0), None),
+        Var::parameter(
+            "liquid.node_rotation_penalty",
+            "ancf-ffr: holds each node's gradient rotation to its elements' (with one pressure an element, the hydrostatic prestress makes the nodes' own turns unstable without it)",
+            "Pa",
+            FFR_PENALTIES.node_rotation,
+        )
+        .range(Some(0.0), None),
+        Var::parameter(
+            "liquid.hourglass_penalty",
+            "ancf-ffr: hourglass penalty on the node positions (the prestress makes hourglass modes unstable without it; larger values stiffen the sloshing)",
+            "Pa",
+            FFR_PENALTIES.hourglass,
         )
         .range(Some(0.0), None),
         Var::parameter(

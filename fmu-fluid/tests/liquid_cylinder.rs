@@ -11,10 +11,10 @@
 mod liquid_common;
 
 use fluid::ancf_fidelity::Coordinates;
+use fluid::ancf_fidelity::FFR_PENALTIES;
 use fluid::liquid::{
     LiquidBody, LiquidParams, SettleParams, TankMesh, TankMotion, STANDARD_GRAVITY,
 };
-use fluid::variables::FFR_ROTATION_PENALTY;
 use liquid_common::tank_body;
 use nalgebra::Vector3;
 
@@ -172,31 +172,38 @@ fn tilt_under_lateral_0_3_g((mut body, mut q, _): (LiquidBody, Vec<f64>, usize))
 /// The thesis's ANCF/FFR truck mesh (14 × 4 × 2) as fluid.fmu's ancf-ffr builds it.
 fn ffr_truck() -> (LiquidBody, Vec<f64>, usize) {
     let mesh = TankMesh::new(fluid::tank::TankShape::truck(), 0.5, [14, 4, 2]).unwrap();
-    let params = Coordinates::AncfFfr.liquid_params(LiquidParams::default(), FFR_ROTATION_PENALTY);
+    let params = Coordinates::AncfFfr.liquid_params(LiquidParams::default(), FFR_PENALTIES);
     settled_in(mesh, Coordinates::AncfFfr, params)
 }
 
-/// ANCF/FFR, the same hydrostatic balance as ANCF. Reached: the mesh's weight to 3e-13,
-/// the torque that of the weight at the centre of mass to 3e-14, the volume to the
-/// penalty's −p̄/k (3.6e-5), the wall penetration 0.47 mm (13 iterations).
+/// ANCF/FFR, the hydrostatic balance. Reached: the contact tractions carry the mesh's
+/// weight to 3.0e-3 (the node-rotation penalty's wall term, which acts between the
+/// liquid and the walls, carries the rest: fluid.fmu reports the momentum balance for
+/// ancf-ffr, which counts it), the torque that of the force at the centre of mass to
+/// 2e-14, the volume to the penalty's −p̄/k (3.6e-5), the wall penetration 0.50 mm
+/// (14 iterations).
 #[test]
 fn ancf_ffr_truck_tank_at_rest_carries_the_weight() {
     let mesh = TankMesh::new(fluid::tank::TankShape::truck(), 0.5, [14, 4, 2]).unwrap();
     let errors = hydrostatics_of(mesh, 0.83, ffr_truck());
-    assert_each_below(errors, [1e-11, 7e-5, 1e-12, 4e-5, 4.8e-4]);
+    assert_each_below(errors, [3.1e-3, 7e-5, 1e-12, 4e-5, 5.1e-4]);
 }
 
-/// ANCF/FFR under the steady 0.3 g fails issue 3's 5 %: the irrotationality penalty
-/// that keeps its hydrostatic state stable also resists the turn of the segment about
-/// the axis, so the centre of mass moves 36 % less than the theory's (−64.7 against
-/// −101.5 mm), and the mean dilatation lets det J fall to 0.75 at points. The wrench
-/// is m (g − a) to the settle tolerance.
+/// ANCF/FFR under the steady 0.3 g fails issue 3's 5 % on the thesis's mesh: the
+/// centre of mass moves 24 % less than the theory's (−77.1 against −101.5 mm). The
+/// node-rotation penalty holds the elements along the walls from turning, as an
+/// irrotational liquid's do not, and four elements across a half disk cannot tilt the
+/// surface without turning them (the same stiffness puts the sloshing mode 9.7 % high,
+/// `liquid_cylinder_sloshing`); refined across it converges (−13 % on 14 × 6 × 3,
+/// −7.3 % on 14 × 8 × 4, at k_n = 1e6 Pa). The contact tractions carry 97.2 % of
+/// m (g − a), the penalty's wall term the rest (fluid.fmu's momentum-balance wrench
+/// counts both); the smallest det J at a point is 0.69.
 #[test]
-#[ignore = "30 s in release"]
-fn ancf_ffr_truck_tank_under_0_3_g_lateral_tilts_a_third_short() {
+#[ignore = "8 s in release"]
+fn ancf_ffr_truck_tank_under_0_3_g_lateral_tilts_a_quarter_short() {
     let [shift, wrench] = tilt_under_lateral_0_3_g(ffr_truck());
-    assert!((-0.37..-0.35).contains(&shift), "{shift:e}");
-    assert!(wrench < 1e-8, "{wrench:e}");
+    assert!((-0.245..-0.235).contains(&shift), "{shift:e}");
+    assert!((0.027..0.029).contains(&wrench), "{wrench:e}");
 }
 
 /// A contact-held liquid settled from too fast a march fails, and the next starting

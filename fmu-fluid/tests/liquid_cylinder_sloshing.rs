@@ -11,10 +11,10 @@
 
 mod liquid_common;
 
-use fluid::ancf_fidelity::Coordinates;
+use fluid::ancf_fidelity::FFR_PENALTIES;
+use fluid::ancf_fidelity::{Coordinates, FfrPenalties};
 use fluid::liquid::{LiquidParams, TankMesh, STANDARD_GRAVITY};
 use fluid::tank::TankShape;
-use fluid::variables::FFR_ROTATION_PENALTY;
 use liquid_common::{modes_at_rest, tank_body};
 use nalgebra::{DMatrix, DVector};
 
@@ -114,10 +114,12 @@ fn transverse_mode(counts: [usize; 3], params: LiquidParams, coordinates: Coordi
         lowest,
     ];
     eprintln!(
-        "{coordinates:?} {counts:?}, k_r {:.0e} Pa: ω = {:.4} rad/s against {omega_th:.4} \
+        "{coordinates:?} {counts:?}, k_r {:.0e} Pa, k_n {:.0e} Pa, k_h {:.0e} Pa: ω = {:.4} rad/s against {omega_th:.4} \
          ({:+.2} %), effective mass {:.4} against {theory_fraction:.4}, lowest ω²/ω_th² \
          {lowest:.2e}; K asymmetry {:.1e}",
         params.rotation_penalty,
+        params.node_rotation_penalty,
+        params.hourglass_penalty,
         w2[slosh].sqrt(),
         100.0 * error[0],
         modes.mass_fraction[slosh],
@@ -144,21 +146,35 @@ fn ancf_truck_tank_sloshes_at_the_half_full_canal_frequency() {
     assert!(lowest > -4e-4, "{lowest:e}");
 }
 
+fn ffr(penalties: FfrPenalties) -> LiquidParams {
+    Coordinates::AncfFfr.liquid_params(LiquidParams::default(), penalties)
+}
+
 /// The thesis's 112-element ANCF/FFR mesh (14 × 4 × 2, 1,350 coordinates) with
-/// fluid.fmu's default irrotationality penalty: statically stable, its transverse mode
-/// 22.7 % stiff, the effective mass 10 % short. A third of the penalty is still stable
-/// here and 8 % stiff; on the fine box meshes it is not (docs/validation.md).
+/// fluid.fmu's default penalties: statically stable, one transverse mode, 9.7 % stiff
+/// with the effective mass 11 % short (four elements across a half disk; it converges,
+/// `ffr_refinement_table`). The earlier element (the irrotationality penalty at 1e4 Pa
+/// in place of the node-rotation and hourglass ones) was 22.7 % stiff.
 #[test]
-fn ancf_ffr_truck_tank_is_stable_and_sloshes_stiffly() {
-    let ffr = |k_r| Coordinates::AncfFfr.liquid_params(LiquidParams::default(), k_r);
+fn ancf_ffr_truck_tank_is_stable_and_sloshes_a_tenth_stiff() {
     let [omega, mass, lowest] =
-        transverse_mode([14, 4, 2], ffr(FFR_ROTATION_PENALTY), Coordinates::AncfFfr);
+        transverse_mode([14, 4, 2], ffr(FFR_PENALTIES), Coordinates::AncfFfr);
+    assert!((0.096..0.098).contains(&omega), "{omega:e}");
+    assert!((-0.11..-0.10).contains(&mass), "{mass:e}");
+    assert!(lowest > 0.16, "{lowest:e}");
+    let earlier = FfrPenalties { rotation: 1e4, node_rotation: 0.0, hourglass: 0.0 };
+    let [omega, _, _] = transverse_mode([14, 4, 2], ffr(earlier), Coordinates::AncfFfr);
     assert!((0.226..0.228).contains(&omega), "{omega:e}");
-    assert!((-0.11..-0.09).contains(&mass), "{mass:e}");
-    assert!(lowest > 0.15, "{lowest:e}");
-    let [omega, _, lowest] = transverse_mode([14, 4, 2], ffr(3e3), Coordinates::AncfFfr);
-    assert!((0.080..0.082).contains(&omega), "{omega:e}");
-    assert!(lowest > 0.15, "{lowest:e}");
+}
+
+/// The ANCF/FFR cross-section refined: `cargo test --release -p fmu-fluid --test
+/// liquid_cylinder_sloshing ffr_refinement_table -- --ignored --nocapture`.
+#[test]
+#[ignore = "a minute: dense eigen-solves of up to 4,050 coordinates"]
+fn ffr_refinement_table() {
+    for counts in [[14, 4, 2], [14, 6, 3], [14, 8, 4]] {
+        transverse_mode(counts, ffr(FFR_PENALTIES), Coordinates::AncfFfr);
+    }
 }
 
 /// The ANCF cross-section refined (docs/validation.md): `cargo test --release -p

@@ -7,11 +7,11 @@ use std::sync::Arc;
 
 use dynamics::{check_tangent, Block, GeneralizedAlpha, Params, State, System};
 use fluid::ancf_fidelity::Coordinates;
+use fluid::ancf_fidelity::FFR_PENALTIES;
 use fluid::liquid::WallConditions;
 use fluid::liquid::{
     LiquidBody, LiquidParams, ModalBasis, ModalLiquid, TankMotion, STANDARD_GRAVITY,
 };
-use fluid::variables::FFR_ROTATION_PENALTY;
 use liquid_common::{at_rest, box_body, box_body_ffr, hydrostatic, tumbling, Lcg};
 use nalgebra::Vector3;
 
@@ -106,12 +106,13 @@ fn assert_follows(label: &str, reference: &[f64], response: &[f64], bound: f64) 
 }
 
 /// The same in ANCF/FFR coordinates (fluid.fmu's ancf-ffr element: one pressure an
-/// element and the irrotationality penalty, walls held exactly): the modes are taken
-/// in those coordinates and the frame loads and element tangents seen through B.
-/// Reached: 7.9e-4 of the peak with 10 modes, 5.6e-4 with 40.
+/// element and the node-rotation and hourglass penalties, walls held exactly): the
+/// modes are taken in those coordinates and the frame loads and element tangents seen
+/// through B. Reached: 8.9e-4 of the peak with 10 modes, 6.6e-4 with 40 (the peak,
+/// 4.0 mm, nine times the earlier element's, stiffened by its irrotationality penalty).
 #[test]
 fn ffr_modal_response_converges_to_the_full_ffr_body() {
-    let params = Coordinates::AncfFfr.liquid_params(LiquidParams::default(), FFR_ROTATION_PENALTY);
+    let params = Coordinates::AncfFfr.liquid_params(LiquidParams::default(), FFR_PENALTIES);
     let mut full = box_body_ffr(0.5, [4, 1, 2], params, WallConditions::Exact);
     let (q, _) = hydrostatic(&mut full);
     // The reduced liquids first: they are taken under the body's motion at rest, which
@@ -124,7 +125,7 @@ fn ffr_modal_response_converges_to_the_full_ffr_body() {
         })
         .collect();
     let reference = shake(&mut full, &q);
-    for (mut modal, bound) in reduced.into_iter().zip([8.0e-4, 5.6e-4]) {
+    for (mut modal, bound) in reduced.into_iter().zip([8.9e-4, 6.6e-4]) {
         let modes = modal.n_q();
         let response = shake(&mut modal, &vec![0.0; modes]);
         assert_follows(&format!("ANCF/FFR, {modes} modes"), &reference, &response, bound);

@@ -20,6 +20,7 @@
 
 mod liquid_common;
 
+use fluid::ancf_fidelity::{FfrPenalties, FFR_PENALTIES};
 use fluid::liquid::{LiquidParams, PressureSpace, WallConditions, STANDARD_GRAVITY};
 use liquid_common::{box_body, box_body_ffr, hydrostatic, modes_at_rest, Modes, LENGTH};
 
@@ -251,20 +252,72 @@ fn an_irrotationality_penalty_lifts_the_circulation_modes_of_the_deep_box() {
 /// The irrotationality penalty (`liquid::rotation`) on the ANCF/FFR coordinates with
 /// one volume constraint an element (mean dilatation), whose hydrostatic state is
 /// statically unstable without it (`ffr_refinement_table`): exact walls, depths 0.5 and
-/// 0.2 m. A table for docs/validation.md, not a check: `cargo test --release -p
-/// fmu-fluid --test liquid_sloshing_frequency ffr_rotation_penalty_table -- --ignored
-/// --nocapture`.
+/// 0.2 m. The record of the earlier element, for docs/validation.md: `cargo test
+/// --release -p fmu-fluid --test liquid_sloshing_frequency ffr_rotation_penalty_table
+/// -- --ignored --nocapture`.
 #[test]
 #[ignore = "a study: dense eigen-solves of up to 1,800 coordinates"]
 fn ffr_rotation_penalty_table() {
-    let meshes = [[4, 1, 2], [8, 1, 4], [16, 1, 8]];
-    let loose = [f64::INFINITY; 3];
     for rotation_penalty in [0.0, 3e3, 1e4, 3e4] {
-        let pressure = PressureSpace::Constant;
-        let p = LiquidParams { pressure, rotation_penalty, ..LiquidParams::default() };
-        eprintln!("rotation penalty {rotation_penalty:e} Pa");
-        for depth in [0.5, 0.2] {
-            study_with(depth, &meshes, &loose, Coordinates::Ffr(WallConditions::Exact), p);
+        let penalties =
+            FfrPenalties { rotation: rotation_penalty, node_rotation: 0.0, hourglass: 0.0 };
+        ffr_study(penalties, &[0.5, 0.2]);
+    }
+}
+
+/// The box in fluid.fmu's ANCF/FFR element, exact walls, over three meshes at `depths`.
+fn ffr_study(penalties: FfrPenalties, depths: &[f64]) {
+    let meshes = [[4, 1, 2], [8, 1, 4], [16, 1, 8]];
+    let p = ffr_params(penalties);
+    eprintln!("{penalties:?}");
+    for &depth in depths {
+        study_with(depth, &meshes, &[f64::INFINITY; 3], FFR_EXACT, p);
+    }
+}
+
+const FFR_EXACT: Coordinates = Coordinates::Ffr(WallConditions::Exact);
+
+/// fluid.fmu's ANCF/FFR liquid parameters with `penalties`.
+fn ffr_params(penalties: FfrPenalties) -> LiquidParams {
+    fluid::ancf_fidelity::Coordinates::AncfFfr.liquid_params(LiquidParams::default(), penalties)
+}
+
+/// fluid.fmu's ANCF/FFR element (one pressure an element, the node-rotation and
+/// hourglass penalties of `liquid::stabilization`), exact walls: statically stable at
+/// every depth, and the first mode converges under refinement, about fourfold a
+/// halving. Measured (error at 4 × 1 × 2 and 8 × 1 × 4; lowest ω²/ω_th²): depth 0.5 m
+/// +5.65 %, +1.28 % (1.12, 1.03); 0.2 m +2.68 %, +0.58 % (1.05, 1.01); 16 × 1 × 8
+/// (`ffr_stabilization_table`): +0.29 %, +0.13 %.
+#[test]
+fn stabilized_ffr_box_is_stable_and_converges() {
+    let meshes = [[4, 1, 2], [8, 1, 4]];
+    let p = ffr_params(FFR_PENALTIES);
+    for (depth, errors) in [(0.5, [0.0565, 0.0128]), (0.2, [0.0268, 0.0058])] {
+        let spectra: Vec<Spectrum> =
+            meshes.iter().map(|&counts| spectrum_of(depth, counts, p, FFR_EXACT)).collect();
+        for (s, expected) in spectra.iter().zip(errors) {
+            let error = s.omega / theory(depth) - 1.0;
+            eprintln!("depth {depth} m: {s:?}, error {error:+.4e}");
+            assert!((error / expected - 1.0).abs() < 0.01, "{error:e} against {expected:e}");
+            assert!(s.lowest > 1.0, "an unstable or soft mode: {s:?}");
+            assert!(s.near_zero == 0 && s.between == 0, "{s:?}");
         }
+        let mass = spectra[1].mass_fraction / theory_mass_fraction(depth) - 1.0;
+        assert!(mass.abs() < 0.031, "effective mass {mass:e}");
+    }
+}
+
+/// The penalties swept, for docs/validation.md: `cargo test --release -p fmu-fluid
+/// --test liquid_sloshing_frequency ffr_stabilization_table -- --ignored --nocapture`.
+#[test]
+#[ignore = "a study: dense eigen-solves of up to 1,800 coordinates"]
+fn ffr_stabilization_table() {
+    let default = FFR_PENALTIES;
+    ffr_study(default, &[0.2, 0.5, 0.8, 1.0]);
+    for hourglass in [0.0, 1e1, 3e1, 1e3] {
+        ffr_study(FfrPenalties { hourglass, ..default }, &[0.5]);
+    }
+    for node_rotation in [0.0, 1e4, 1e6, 1e7] {
+        ffr_study(FfrPenalties { node_rotation, ..default }, &[0.5]);
     }
 }

@@ -91,6 +91,17 @@ fn rotation_penalty_stiffness_matches_differences() {
     assert!(err < TOL, "{err:e}");
 }
 
+/// So are the node-rotation and hourglass penalties' (`liquid::stabilization`).
+#[test]
+fn stabilization_penalties_stiffness_matches_differences() {
+    let params =
+        LiquidParams { node_rotation_penalty: 1e5, hourglass_penalty: 1e2, ..only(0.0, 0.0, 0.0) };
+    let mut p = perturbed(params, weightless());
+    let err = block_error(&mut p, Block::Stiffness);
+    eprintln!("stabilization penalties: K error {err:.1e}");
+    assert!(err < TOL, "{err:e}");
+}
+
 /// The viscous damping is exact; the viscous stiffness is the one block neglected.
 /// Measured against the penalty prestress stiffness of the same state, it is tiny.
 #[test]

@@ -8,10 +8,10 @@
 mod liquid_common;
 
 use dynamics::{AlphaCoefficients, Block, Point};
+use fluid::ancf_fidelity::FFR_PENALTIES;
 use fluid::ancf_fidelity::{Coordinates, RHO_INF};
 use fluid::liquid::{BlockSink, LiquidBody, LiquidParams, TankMesh, WallConditions};
 use fluid::tank::TankShape;
-use fluid::variables::FFR_ROTATION_PENALTY;
 use liquid_common::{box_body, box_body_ffr, contact_body, tumbling, Lcg};
 use nalgebra::DMatrix;
 
@@ -77,7 +77,7 @@ fn weighted_error(body: &mut LiquidBody, z_stride: usize, into_wall: f64) -> (f6
 /// The truck tank half full, meshed `counts`, held by contact, in `coordinates`.
 fn truck(counts: [usize; 3], coordinates: Coordinates) -> LiquidBody {
     let mesh = TankMesh::new(TankShape::truck(), 0.5, counts).unwrap();
-    let liquid = coordinates.liquid_params(LiquidParams::default(), FFR_ROTATION_PENALTY);
+    let liquid = coordinates.liquid_params(LiquidParams::default(), FFR_PENALTIES);
     contact_body(mesh, liquid, coordinates)
 }
 
@@ -90,7 +90,7 @@ fn ancf_box_weighted_matrix_is_the_weighted_blocks() {
 
 #[test]
 fn ffr_box_weighted_matrix_is_the_weighted_blocks() {
-    let params = Coordinates::AncfFfr.liquid_params(LiquidParams::default(), FFR_ROTATION_PENALTY);
+    let params = Coordinates::AncfFfr.liquid_params(LiquidParams::default(), FFR_PENALTIES);
     let mut body = box_body_ffr(0.5, [2, 1, 2], params, WallConditions::Exact);
     let (error, _) = weighted_error(&mut body, 1, 0.0);
     eprintln!("ANCF/FFR box: {error:.1e}");

@@ -34,7 +34,7 @@ use super::mesh::{BoxMesh, Mesh, NODE_DOFS};
 use super::motion::TankMotion;
 use super::params::LiquidParams;
 use super::pressure::PressureSpace;
-use super::rotation::RotationPenalty;
+use super::stabilization::QuadraticPenalty;
 use super::walls::{Dofs, FIXED};
 use super::wrench::{generalized_wrench, LiquidWrench, Wrench};
 use crate::ancf::{ElementCoordinates, ElementQuadrature, COORDINATE_COUNT, SHAPE_COUNT};
@@ -80,7 +80,8 @@ pub struct LiquidBody {
     motion: TankMotion,
     mass: GlobalMass,
     passes: Vec<Pass>,
-    rotation: Option<RotationPenalty>,
+    /// The irrotationality, node-rotation and hourglass penalties.
+    penalties: Option<QuadraticPenalty>,
     element_free: Vec<[usize; COORDINATE_COUNT]>,
     contact: Option<Contact>,
     /// ANCF/FFR coordinates (a study, not a fidelity yet): the integrator's q are the basis's,
@@ -197,7 +198,8 @@ impl LiquidBody {
             b.set_mass(mass.scalar());
         }
         let passes = Self::passes(&mesh, &params)?;
-        let rotation = RotationPenalty::new(&mesh, &passes[0].quadratures, params.rotation_penalty);
+        let tank = contact.as_ref().map(|c| &c.law().tank);
+        let penalties = QuadraticPenalty::new(&mesh, &passes[0].quadratures, &params, tank);
         let max_points = passes
             .iter()
             .flat_map(|p| p.quadratures.iter())
@@ -229,7 +231,7 @@ impl LiquidBody {
             motion: TankMotion::default(),
             mass,
             passes,
-            rotation,
+            penalties,
             element_free,
             contact,
             ffr,
@@ -457,8 +459,8 @@ impl LiquidBody {
                         det,
                     })?;
             }
-            if let Some(r) = &self.rotation {
-                r.add_force(el, self.mesh.class_of(el), &w.el_e, &mut w.el_q);
+            if let Some(p) = &self.penalties {
+                p.add_force(el, &w.el_e, &mut w.el_q);
             }
             if let Some(c) = &self.contact {
                 w.contact_wrench += c.add_element_force(el, &w.el_e, &w.el_v, &mut w.el_q);
@@ -547,9 +549,9 @@ impl LiquidBody {
                 .map_err(|(point, det)| LiquidError::InvertedElement { element: el, point, det })?;
         }
         let t = &mut w.tangent;
-        if let Some(r) = &self.rotation {
+        if let Some(p) = &self.penalties {
             let scale = t.form.weights().map_or(1.0, |(wk, _)| wk);
-            r.add_stiffness(self.mesh.class_of(el), scale, &mut t.stiffness);
+            p.add_stiffness(el, scale, &mut t.stiffness);
         }
         if let Some(c) = &self.contact {
             c.add_element_tangent(el, &w.el_e, &w.el_v, t.form, &mut t.stiffness, &mut t.damping);

@@ -9,8 +9,7 @@
 //! - [`TankMotion`]: the tank's motion and the exact inertial loads it causes.
 //! - [`Dofs`], [`Wall`]: frictionless flat walls as fixed coordinates.
 //! - [`FfrBasis`]: the ANCF/FFR coordinates (nodal displacements and infinitesimal
-//!   rotations, thesis Ch. 4), a constant map into the ANCF ones; a study, not yet a
-//!   fidelity (they lock, docs/validation.md).
+//!   rotations, thesis Ch. 4), a constant map into the ANCF ones (fidelity ancf-ffr).
 //! - [`contact`]: fluid–tank penalty contact with friction at boundary-face points
 //!   (cylinder, ellipsoidal ends, box), with its exact tangent ([`Contact`]).
 //! - [`LiquidBody`]: all of it as a [`dynamics::System`] over the free coordinates,
@@ -22,6 +21,8 @@
 //! - [`reaction`]: the wrench from the liquid's momentum balance and its mass
 //!   coupling with the tank, for a monolithic solve with the vehicle.
 //! - [`rotation`]: an irrotationality penalty on skew F, a study (off by default).
+//! - [`stabilization`]: the node-rotation and hourglass penalties that hold the
+//!   one-pressure-an-element ANCF/FFR liquid statically stable.
 //! - [`potential`]: linear potential-flow sloshing of a shaken rectangular tank, the
 //!   analytic reference of the forced box.
 //! - [`TankMesh`]: curved meshes of the liquid in a partly filled cylinder or
@@ -44,6 +45,7 @@ pub mod potential;
 pub mod pressure;
 pub mod reaction;
 pub mod rotation;
+pub mod stabilization;
 mod statics;
 mod system;
 mod tank_mesh;

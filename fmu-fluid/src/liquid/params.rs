@@ -56,6 +56,12 @@ pub struct LiquidParams {
     /// Irrotationality penalty k_r \[Pa\] of ½ k_r ∫ |skew F|² dV0
     /// ([`super::rotation`]), a study. Default 0.
     pub rotation_penalty: f64,
+    /// Node-rotation penalty k_n \[Pa\] ([`super::stabilization`]): each node's
+    /// gradient rotation held to its elements'. Default 0; ANCF/FFR needs it.
+    pub node_rotation_penalty: f64,
+    /// Hourglass penalty k_h \[Pa\] on the node positions
+    /// ([`super::stabilization`]). Default 0; ANCF/FFR needs it.
+    pub hourglass_penalty: f64,
 }
 
 impl Default for LiquidParams {
@@ -71,6 +77,8 @@ impl Default for LiquidParams {
             pressure: PressureSpace::Pointwise,
             stabilization_penalty: 0.0,
             rotation_penalty: 0.0,
+            node_rotation_penalty: 0.0,
+            hourglass_penalty: 0.0,
         }
     }
 }
@@ -89,6 +97,11 @@ impl LiquidParams {
                 "stabilization_penalty must be non-negative",
             ),
             (finite_nonneg(self.rotation_penalty), "rotation_penalty must be non-negative"),
+            (
+                finite_nonneg(self.node_rotation_penalty),
+                "node_rotation_penalty must be non-negative",
+            ),
+            (finite_nonneg(self.hourglass_penalty), "hourglass_penalty must be non-negative"),
             (self.mass_order >= 4, "mass_order below 4 gives a singular mass matrix"),
             (self.penalty_order >= 1, "penalty_order must be at least 1"),
             (self.viscous_order >= 1, "viscous_order must be at least 1"),

@@ -21,63 +21,10 @@
 
 use faer::Mat;
 
-use super::mesh::Mesh;
-use crate::ancf::{ElementCoordinates, ElementQuadrature, COORDINATE_COUNT, SHAPE_COUNT};
+use crate::ancf::{ElementQuadrature, COORDINATE_COUNT, SHAPE_COUNT};
 
-/// k_r R of each element class, and each element's reference coordinates.
-#[derive(Clone, Debug)]
-pub struct RotationPenalty {
-    /// k_r R (96 × 96) by element class.
-    matrices: Vec<Mat<f64>>,
-    reference: Vec<ElementCoordinates>,
-}
-
-impl RotationPenalty {
-    /// The penalty of modulus `k` \[Pa\] on `mesh`, integrated at the points of
-    /// `quadratures` (one per class); None for k = 0.
-    pub fn new(mesh: &Mesh, quadratures: &[ElementQuadrature], k: f64) -> Option<Self> {
-        if k == 0.0 {
-            return None;
-        }
-        let matrices = quadratures.iter().map(|q| matrix(q) * faer::Scale(k)).collect();
-        let reference = (0..mesh.element_count())
-            .map(|el| {
-                let mut e = ElementCoordinates::zeros();
-                mesh.gather(el, mesh.reference(), &mut e);
-                e
-            })
-            .collect();
-        Some(RotationPenalty { matrices, reference })
-    }
-
-    /// Subtracts the force k_r R (e − e_o) of element `el` (class `class`) from `q`.
-    pub fn add_force(
-        &self,
-        el: usize,
-        class: usize,
-        e: &ElementCoordinates,
-        q: &mut ElementCoordinates,
-    ) {
-        let m = &self.matrices[class];
-        let d = e - self.reference[el];
-        for i in 0..COORDINATE_COUNT {
-            q[i] -= (0..COORDINATE_COUNT).map(|j| m[(i, j)] * d[j]).sum::<f64>();
-        }
-    }
-
-    /// Adds `scale` k_r R of class `class` to the element stiffness `k`, in place.
-    pub fn add_stiffness(&self, class: usize, scale: f64, k: &mut Mat<f64>) {
-        let r = &self.matrices[class];
-        for j in 0..r.ncols() {
-            for i in 0..r.nrows() {
-                k[(i, j)] += scale * r[(i, j)];
-            }
-        }
-    }
-}
-
-/// R of one element (module doc).
-fn matrix(quadrature: &ElementQuadrature) -> Mat<f64> {
+/// R of one element (module doc); [`super::stabilization`] applies it.
+pub(super) fn irrotationality_matrix(quadrature: &ElementQuadrature) -> Mat<f64> {
     let mut r = Mat::zeros(COORDINATE_COUNT, COORDINATE_COUNT);
     for p in quadrature.points() {
         let g = &p.gradients;

@@ -24,6 +24,7 @@
 //! The functions are generic over the dual numbers of `num_dual`, so the tangent of the
 //! contact law is differentiated exactly through them (see [`super::ContactLaw`]).
 
+use nalgebra::{Matrix3, Vector3};
 use num_dual::DualNum;
 
 use crate::tank::TankShape;
@@ -46,11 +47,51 @@ pub fn penetrations<D: DualNum<Primitive = f64> + Copy>(
     shape: &TankShape,
     r: &Vec3<D>,
 ) -> WallContacts<D> {
+    nearest_walls(shape, r).map(|w| w.filter(|w| w.depth.re() > 0.0))
+}
+
+/// A wall through a point: its outward unit normal n and the normal's gradient
+/// W = ∂n/∂r there (the shape operator: zero on a flat wall, (I − n nᵀ − x̂ x̂ᵀ)/R on a
+/// cylinder's shell).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct WallFrame {
+    pub normal: Vector3<f64>,
+    pub shape_operator: Matrix3<f64>,
+}
+
+/// The walls of `shape` within `tolerance` \[m\] of the point `r` (inside or out): none
+/// inside the tank, one on a wall, two or three on an edge or a corner. W is taken by
+/// central differences of the wall's normal 1 µm apart (every wall defines its normal
+/// off its surface too).
+pub fn walls_at(shape: &TankShape, r: &Vector3<f64>, tolerance: f64) -> Vec<WallFrame> {
+    const STEP: f64 = 1e-6;
+    let walls = |x: &Vector3<f64>| nearest_walls(shape, &[x.x, x.y, x.z]);
+    let here = walls(r);
+    (0..here.len())
+        .filter_map(|i| here[i].filter(|w| w.depth.abs() <= tolerance).map(|w| (i, w.normal)))
+        .map(|(i, normal)| {
+            let normal_at =
+                |x: Vector3<f64>| Vector3::from(walls(&x)[i].map_or(normal, |w| w.normal));
+            let column = |j: usize| {
+                let h = Vector3::ith(j, STEP);
+                (normal_at(r + h) - normal_at(r - h)) / (2.0 * STEP)
+            };
+            let shape_operator = Matrix3::from_columns(&[column(0), column(1), column(2)]);
+            WallFrame { normal: Vector3::from(normal), shape_operator }
+        })
+        .collect()
+}
+
+/// The walls that bound `shape` near `r`, each with its signed depth (negative inside).
+fn nearest_walls<D: DualNum<Primitive = f64> + Copy>(
+    shape: &TankShape,
+    r: &Vec3<D>,
+) -> WallContacts<D> {
     match *shape {
         TankShape::Cylinder { radius, length } => [
             radial(radius, r),
-            flat_end(0, 0.5 * length, 1.0, r),
-            flat_end(0, 0.5 * length, -1.0, r),
+            Some(flat_end(0, 0.5 * length, 1.0, r)),
+            Some(flat_end(0, 0.5 * length, -1.0, r)),
         ],
         TankShape::EllipsoidalEnds { radius, length, head_length } => {
             let beyond = r[0].re().abs() - 0.5 * length;
@@ -64,7 +105,7 @@ pub fn penetrations<D: DualNum<Primitive = f64> + Copy>(
             let half = [0.5 * length, 0.5 * width, 0.5 * height];
             let face = |a: usize| {
                 let side = if r[a].re() >= 0.0 { 1.0 } else { -1.0 };
-                flat_end(a, half[a], side, r)
+                Some(flat_end(a, half[a], side, r))
             };
             [face(0), face(1), face(2)]
         }
@@ -99,7 +140,7 @@ pub fn max_penetration(shape: &TankShape, r: &Vec3<f64>) -> f64 {
 fn radial<D: DualNum<Primitive = f64> + Copy>(radius: f64, r: &Vec3<D>) -> Option<WallContact<D>> {
     let rho = (r[1] * r[1] + r[2] * r[2]).sqrt();
     let depth = rho - radius;
-    (depth.re() > 0.0).then(|| WallContact { depth, normal: [D::zero(), r[1] / rho, r[2] / rho] })
+    (rho.re() > 0.0).then(|| WallContact { depth, normal: [D::zero(), r[1] / rho, r[2] / rho] })
 }
 
 /// The plane r_axis = side · half with outward normal side · ê_axis.
@@ -108,11 +149,11 @@ fn flat_end<D: DualNum<Primitive = f64> + Copy>(
     half: f64,
     side: f64,
     r: &Vec3<D>,
-) -> Option<WallContact<D>> {
+) -> WallContact<D> {
     let depth = r[axis] * side - half;
     let mut normal = [D::zero(); 3];
     normal[axis] = D::from(side);
-    (depth.re() > 0.0).then_some(WallContact { depth, normal })
+    WallContact { depth, normal }
 }
 
 /// The half-ellipsoid head beyond |x| = L/2 (module doc: δ ≈ ψ/|∇ψ|).
@@ -127,7 +168,7 @@ fn head<D: DualNum<Primitive = f64> + Copy>(
     let ax = r[0] * side - 0.5 * length;
     let (a2, r2) = (head_length * head_length, radius * radius);
     let s = (ax * ax / a2 + (r[1] * r[1] + r[2] * r[2]) / r2).sqrt();
-    if s.re() <= 1.0 {
+    if s.re() == 0.0 {
         return None;
     }
     // ∇ψ = (side x'/a², y/R², z/R²) / s.
