@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="tankslosh.fluid" guid="{5569ed9a-dd15-294c-c454-bfd51fe8fe36}" description="Liquid cargo in a vehicle tank: takes the tank&apos;s motion, returns the wrench of the liquid on the tank" author="tankslosh" version="0.1.0" generationTool="tankslosh fmi2 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="tankslosh.fluid" guid="{0d62d589-470a-201e-f06a-f38891134ce7}" description="Liquid cargo in a vehicle tank: takes the tank&apos;s motion, returns the wrench of the liquid on the tank" author="tankslosh" version="0.1.0" generationTool="tankslosh fmi2 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="fluid" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="2" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -53,7 +53,7 @@
       <Enumeration>
         <Item name="rigid" value="1" description="Liquid frozen at its fill level (equivalent rigid body)"/>
         <Item name="ancf" value="2" description="ANCF continuum liquid (thesis Ch. 2-3): box tanks with exact walls, curved tanks with penalty contact"/>
-        <Item name="ancf-ffr" value="3" description="ANCF/FFR continuum liquid (thesis Ch. 4): nodal positions and infinitesimal rotations in the tank frame, one pressure an element and an irrotationality penalty. Stiffened: on the 112-element truck mesh its transverse sloshing mode is 23 % high and a steady 0.3 g tilt 36 % short (docs/validation.md); for comparison with the thesis, not for loads"/>
+        <Item name="ancf-ffr" value="3" description="ANCF/FFR continuum liquid (thesis Ch. 4): nodal positions and infinitesimal rotations in the tank frame, one pressure an element, held stable by node-rotation and hourglass penalties. Stiff on coarse meshes: on the 112-element truck mesh its transverse sloshing mode is 9.7 % high and a steady 0.3 g tilt 24 % short, converging under refinement; wall friction sticks it (use contact.friction = 0) (docs/validation.md); for comparison with the thesis, not for loads"/>
       </Enumeration>
     </SimpleType>
     <SimpleType name="TankShape" description="Tank geometry">
@@ -74,7 +74,7 @@
   <DefaultExperiment startTime="0.0" stopTime="10.0" stepSize="0.01"/>
   <ModelVariables>
     <!-- 1 -->
-    <ScalarVariable name="fidelity" valueReference="0" description="Liquid model: rigid = frozen at the fill level (thesis Sec. 2.9); ancf = ANCF continuum (box, cylinder and ellipsoidal-head tanks); ancf-ffr = ANCF/FFR continuum (thesis Ch. 4): a reduced, stiffened liquid, see docs/validation.md" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="fidelity" valueReference="0" description="Liquid model: rigid = frozen at the fill level (thesis Sec. 2.9); ancf = ANCF continuum (box, cylinder and ellipsoidal-head tanks); ancf-ffr = ANCF/FFR continuum (thesis Ch. 4): a reduced liquid, stiffer on coarse meshes, see docs/validation.md" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="Fidelity" start="1"/>
     </ScalarVariable>
     <!-- 2 -->
@@ -306,50 +306,54 @@
       <Real unit="Pa" min="0.0" start="100.0"/>
     </ScalarVariable>
     <!-- 59 -->
-    <ScalarVariable name="liquid.viscosity" valueReference="52" description="ancf: dynamic viscosity of the Navier-Stokes stress (water: 1e-3)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Pa.s" min="0.0" start="0.001"/>
+    <ScalarVariable name="liquid.barrier_penalty" valueReference="52" description="ancf-ffr: one-sided pointwise penalty on det J below 0.5 (one pressure an element keeps each element&apos;s volume, not each point&apos;s; this stops violent runs folding elements inside)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa" min="0.0" start="1000000.0"/>
     </ScalarVariable>
     <!-- 60 -->
-    <ScalarVariable name="contact.stiffness" valueReference="53" description="ancf, curved tanks: penalty stiffness K of the wall traction K d^1.5, in Pa/m^1.5 (0.4 mm under the half-full truck tank&apos;s 8 kPa)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="1000000000.0"/>
+    <ScalarVariable name="liquid.viscosity" valueReference="53" description="ancf: dynamic viscosity of the Navier-Stokes stress (water: 1e-3)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Pa.s" min="0.0" start="0.001"/>
     </ScalarVariable>
     <!-- 61 -->
-    <ScalarVariable name="contact.friction" valueReference="54" description="ancf, curved tanks: Coulomb friction coefficient between liquid and wall (thesis Sec. 3.3.1: 0.5)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="0.5"/>
+    <ScalarVariable name="contact.stiffness" valueReference="54" description="ancf, curved tanks: penalty stiffness K of the wall traction K d^1.5, in Pa/m^1.5 (0.4 mm under the half-full truck tank&apos;s 8 kPa)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.0" start="1000000000.0"/>
     </ScalarVariable>
     <!-- 62 -->
-    <ScalarVariable name="solver.tolerance" valueReference="55" description="ancf: Newton tolerance of each internal step, relative to the liquid&apos;s coordinates (positions in m, gradients), with the same value as the absolute part in m for coordinates near zero" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" max="0.01" start="1e-6"/>
+    <ScalarVariable name="contact.friction" valueReference="55" description="ancf, curved tanks: Coulomb friction coefficient between liquid and wall (thesis Sec. 3.3.1: 0.5)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.0" start="0.5"/>
     </ScalarVariable>
     <!-- 63 -->
+    <ScalarVariable name="solver.tolerance" valueReference="56" description="ancf: Newton tolerance of each internal step, relative to the liquid&apos;s coordinates (positions in m, gradients), with the same value as the absolute part in m for coordinates near zero" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.0" max="0.01" start="1e-6"/>
+    </ScalarVariable>
+    <!-- 64 -->
     <ScalarVariable name="solver.reuse_jacobian" valueReference="0" description="ancf: keep the Newton matrix across communication points (about 1.5 times faster in fmpy alone); a restored FMU state then replays to the Newton tolerance, not bit for bit, so leave it off under a master that rolls back" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
-    <!-- 64 -->
-    <ScalarVariable name="liquid.volume_error" valueReference="56" description="Relative volume error v/V0 - 1 of the liquid (0 for rigid)" causality="output" variability="continuous" initial="calculated">
-      <Real/>
-    </ScalarVariable>
     <!-- 65 -->
-    <ScalarVariable name="liquid.min_det_j" valueReference="57" description="Smallest element Jacobian determinant det J at the penalty points (1 for rigid)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="liquid.volume_error" valueReference="57" description="Relative volume error v/V0 - 1 of the liquid (0 for rigid)" causality="output" variability="continuous" initial="calculated">
       <Real/>
     </ScalarVariable>
     <!-- 66 -->
-    <ScalarVariable name="liquid.kinetic_energy" valueReference="58" description="Kinetic energy of the liquid relative to the tank frame (0 for rigid)" causality="output" variability="continuous" initial="calculated">
-      <Real unit="J"/>
+    <ScalarVariable name="liquid.min_det_j" valueReference="58" description="Smallest element Jacobian determinant det J at the penalty points (1 for rigid)" causality="output" variability="continuous" initial="calculated">
+      <Real/>
     </ScalarVariable>
     <!-- 67 -->
+    <ScalarVariable name="liquid.kinetic_energy" valueReference="59" description="Kinetic energy of the liquid relative to the tank frame (0 for rigid)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <!-- 68 -->
     <ScalarVariable name="solver.steps" valueReference="6" description="ancf: internal sub-steps taken" causality="output" variability="discrete" initial="calculated">
       <Integer min="0"/>
     </ScalarVariable>
-    <!-- 68 -->
+    <!-- 69 -->
     <ScalarVariable name="solver.rejections" valueReference="7" description="ancf: internal sub-steps rejected and retried at half the size" causality="output" variability="discrete" initial="calculated">
       <Integer min="0"/>
     </ScalarVariable>
-    <!-- 69 -->
+    <!-- 70 -->
     <ScalarVariable name="solver.newton_iterations" valueReference="8" description="ancf: Newton iterations" causality="output" variability="discrete" initial="calculated">
       <Integer min="0"/>
     </ScalarVariable>
-    <!-- 70 -->
+    <!-- 71 -->
     <ScalarVariable name="solver.factorizations" valueReference="9" description="ancf: Jacobian evaluations and sparse LU factorizations" causality="output" variability="discrete" initial="calculated">
       <Integer min="0"/>
     </ScalarVariable>
@@ -365,24 +369,24 @@
       <Unknown index="38" dependencies=""/>
       <Unknown index="39" dependencies=""/>
       <Unknown index="40" dependencies=""/>
-      <Unknown index="64" dependencies=""/>
       <Unknown index="65" dependencies=""/>
       <Unknown index="66" dependencies=""/>
       <Unknown index="67" dependencies=""/>
       <Unknown index="68" dependencies=""/>
       <Unknown index="69" dependencies=""/>
       <Unknown index="70" dependencies=""/>
+      <Unknown index="71" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="32" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
-      <Unknown index="33" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
-      <Unknown index="34" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
-      <Unknown index="35" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
-      <Unknown index="36" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
-      <Unknown index="37" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
-      <Unknown index="38" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
-      <Unknown index="39" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
-      <Unknown index="40" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
+      <Unknown index="32" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64"/>
+      <Unknown index="33" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64"/>
+      <Unknown index="34" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64"/>
+      <Unknown index="35" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64"/>
+      <Unknown index="36" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64"/>
+      <Unknown index="37" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64"/>
+      <Unknown index="38" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64"/>
+      <Unknown index="39" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64"/>
+      <Unknown index="40" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64"/>
       <Unknown index="41" dependencies="2 3 4 5 6 7"/>
       <Unknown index="42" dependencies="2 3 4 5 6 7 8 9"/>
       <Unknown index="43" dependencies="2 3 4 5 6 7 8 9"/>
@@ -392,13 +396,13 @@
       <Unknown index="47" dependencies="2 3 4 5 6 7 8 9"/>
       <Unknown index="48" dependencies="2 3 4 5 6 7 8 9"/>
       <Unknown index="49" dependencies="2 3 4 5 6 7 8 9"/>
-      <Unknown index="64" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
-      <Unknown index="65" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
-      <Unknown index="66" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
-      <Unknown index="67" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
-      <Unknown index="68" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
-      <Unknown index="69" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
-      <Unknown index="70" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 50 51 52 53 54 55 56 57 58 59 60 61 62 63"/>
+      <Unknown index="65" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64"/>
+      <Unknown index="66" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64"/>
+      <Unknown index="67" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64"/>
+      <Unknown index="68" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64"/>
+      <Unknown index="69" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64"/>
+      <Unknown index="70" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64"/>
+      <Unknown index="71" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

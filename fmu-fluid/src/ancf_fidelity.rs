@@ -101,11 +101,14 @@ pub struct FfrPenalties {
     /// 3e1 does not; the stiffening grows with it (+0.30 % at 1e2, +0.68 % at 1e3 on
     /// 16 × 1 × 8).
     pub hourglass: f64,
+    /// The one-sided det J barrier k_b ([`LiquidParams::barrier_penalty`]): 1e6 Pa,
+    /// a hundred times the hydrostatic pressure at a metre, zero where J ≥ 0.5.
+    pub barrier: f64,
 }
 
 /// fluid.fmu's defaults of the ancf-ffr penalties.
 pub const FFR_PENALTIES: FfrPenalties =
-    FfrPenalties { rotation: 0.0, node_rotation: 1e5, hourglass: 1e2 };
+    FfrPenalties { rotation: 0.0, node_rotation: 1e5, hourglass: 1e2, barrier: 1e6 };
 
 impl Default for FfrPenalties {
     fn default() -> Self {
@@ -126,6 +129,7 @@ impl Coordinates {
                 rotation_penalty: penalties.rotation,
                 node_rotation_penalty: penalties.node_rotation,
                 hourglass_penalty: penalties.hourglass,
+                barrier_penalty: penalties.barrier,
                 ..base
             },
         }

@@ -40,6 +40,7 @@ struct Ports {
     rotation_penalty: u32,
     node_rotation_penalty: u32,
     hourglass_penalty: u32,
+    barrier_penalty: u32,
     viscosity: u32,
     contact_stiffness: u32,
     contact_friction: u32,
@@ -93,6 +94,7 @@ fn ports() -> &'static Ports {
             rotation_penalty: t.real_vr("liquid.rotation_penalty"),
             node_rotation_penalty: t.real_vr("liquid.node_rotation_penalty"),
             hourglass_penalty: t.real_vr("liquid.hourglass_penalty"),
+            barrier_penalty: t.real_vr("liquid.barrier_penalty"),
             viscosity: t.real_vr("liquid.viscosity"),
             contact_stiffness: t.real_vr("contact.stiffness"),
             contact_friction: t.real_vr("contact.friction"),
@@ -162,6 +164,7 @@ fn ancf_setup(
         rotation: r(p.rotation_penalty),
         node_rotation: r(p.node_rotation_penalty),
         hourglass: r(p.hourglass_penalty),
+        barrier: r(p.barrier_penalty),
     };
     let params = coordinates.liquid_params(material, penalties);
     params.validate().map_err(|e| ModelError::Invalid(e.to_string()))?;

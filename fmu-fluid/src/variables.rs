@@ -69,7 +69,7 @@ fn parameters() -> Vec<Var> {
     let mut v = vec![
         Var::enumeration(
             "fidelity",
-            "Liquid model: rigid = frozen at the fill level (thesis Sec. 2.9); ancf = ANCF continuum (box, cylinder and ellipsoidal-head tanks); ancf-ffr = ANCF/FFR continuum (thesis Ch. 4): a reduced, stiffened liquid, see docs/validation.md",
+            "Liquid model: rigid = frozen at the fill level (thesis Sec. 2.9); ancf = ANCF continuum (box, cylinder and ellipsoidal-head tanks); ancf-ffr = ANCF/FFR continuum (thesis Ch. 4): a reduced liquid, stiffer on coarse meshes, see docs/validation.md",
             "Fidelity",
             FIDELITY_RIGID,
         ),
@@ -163,6 +163,13 @@ fn ancf_parameters() -> Vec<Var> {
             "ancf-ffr: hourglass penalty on the node positions (the prestress makes hourglass modes unstable without it; larger values stiffen the sloshing)",
             "Pa",
             FFR_PENALTIES.hourglass,
+        )
+        .range(Some(0.0), None),
+        Var::parameter(
+            "liquid.barrier_penalty",
+            "ancf-ffr: one-sided pointwise penalty on det J below 0.5 (one pressure an element keeps each element's volume, not each point's; this stops violent runs folding elements inside)",
+            "Pa",
+            FFR_PENALTIES.barrier,
         )
         .range(Some(0.0), None),
         Var::parameter(
@@ -340,7 +347,7 @@ pub fn info() -> &'static ModelInfo {
                 EnumerationType::new("Fidelity", "Liquid model", &[
                     ("rigid", FIDELITY_RIGID, "Liquid frozen at its fill level (equivalent rigid body)"),
                     ("ancf", FIDELITY_ANCF, "ANCF continuum liquid (thesis Ch. 2-3): box tanks with exact walls, curved tanks with penalty contact"),
-                    ("ancf-ffr", FIDELITY_ANCF_FFR, "ANCF/FFR continuum liquid (thesis Ch. 4): nodal positions and infinitesimal rotations in the tank frame, one pressure an element and an irrotationality penalty. Stiffened: on the 112-element truck mesh its transverse sloshing mode is 23 % high and a steady 0.3 g tilt 36 % short (docs/validation.md); for comparison with the thesis, not for loads"),
+                    ("ancf-ffr", FIDELITY_ANCF_FFR, "ANCF/FFR continuum liquid (thesis Ch. 4): nodal positions and infinitesimal rotations in the tank frame, one pressure an element, held stable by node-rotation and hourglass penalties. Stiff on coarse meshes: on the 112-element truck mesh its transverse sloshing mode is 9.7 % high and a steady 0.3 g tilt 24 % short, converging under refinement; wall friction sticks it (use contact.friction = 0) (docs/validation.md); for comparison with the thesis, not for loads"),
                 ]),
                 EnumerationType::new("TankShape", "Tank geometry", &[
                     ("cylinder", SHAPE_CYLINDER, "Horizontal cylinder with flat ends (truck, thesis Fig. 2.3)"),

@@ -162,7 +162,7 @@ fn ancf_ffr_truck_tank_is_stable_and_sloshes_a_tenth_stiff() {
     assert!((0.096..0.098).contains(&omega), "{omega:e}");
     assert!((-0.11..-0.10).contains(&mass), "{mass:e}");
     assert!(lowest > 0.16, "{lowest:e}");
-    let earlier = FfrPenalties { rotation: 1e4, node_rotation: 0.0, hourglass: 0.0 };
+    let earlier = FfrPenalties { rotation: 1e4, node_rotation: 0.0, hourglass: 0.0, barrier: 0.0 };
     let [omega, _, _] = transverse_mode([14, 4, 2], ffr(earlier), Coordinates::AncfFfr);
     assert!((0.226..0.228).contains(&omega), "{omega:e}");
 }

@@ -259,19 +259,27 @@ fn an_irrotationality_penalty_lifts_the_circulation_modes_of_the_deep_box() {
 #[ignore = "a study: dense eigen-solves of up to 1,800 coordinates"]
 fn ffr_rotation_penalty_table() {
     for rotation_penalty in [0.0, 3e3, 1e4, 3e4] {
-        let penalties =
-            FfrPenalties { rotation: rotation_penalty, node_rotation: 0.0, hourglass: 0.0 };
+        let penalties = FfrPenalties {
+            rotation: rotation_penalty,
+            node_rotation: 0.0,
+            hourglass: 0.0,
+            barrier: 0.0,
+        };
         ffr_study(penalties, &[0.5, 0.2]);
     }
 }
 
 /// The box in fluid.fmu's ANCF/FFR element, exact walls, over three meshes at `depths`.
 fn ffr_study(penalties: FfrPenalties, depths: &[f64]) {
+    ffr_study_with(penalties, depths, FFR_EXACT);
+}
+
+fn ffr_study_with(penalties: FfrPenalties, depths: &[f64], walls: Coordinates) {
     let meshes = [[4, 1, 2], [8, 1, 4], [16, 1, 8]];
     let p = ffr_params(penalties);
     eprintln!("{penalties:?}");
     for &depth in depths {
-        study_with(depth, &meshes, &[f64::INFINITY; 3], FFR_EXACT, p);
+        study_with(depth, &meshes, &[f64::INFINITY; 3], walls, p);
     }
 }
 
@@ -320,4 +328,6 @@ fn ffr_stabilization_table() {
     for node_rotation in [0.0, 1e4, 1e6, 1e7] {
         ffr_study(FfrPenalties { node_rotation, ..default }, &[0.5]);
     }
+    // Table 4.2's walls (normal translations held only).
+    ffr_study_with(default, &[0.5, 0.2], Coordinates::Ffr(WallConditions::Translations));
 }

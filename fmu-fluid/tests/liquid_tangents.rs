@@ -8,7 +8,7 @@
 mod liquid_common;
 
 use dynamics::{check_tangent, Block, State};
-use fluid::liquid::{LiquidBody, LiquidParams, TankMotion};
+use fluid::liquid::{LiquidBody, LiquidParams, PressureSpace, TankMotion, NODE_DOFS};
 use liquid_common::{box_body, fd_jacobian, relative_error, tumbling, Lcg, Wrt};
 use nalgebra::Vector3;
 
@@ -99,6 +99,38 @@ fn stabilization_penalties_stiffness_matches_differences() {
     let mut p = perturbed(params, weightless());
     let err = block_error(&mut p, Block::Stiffness);
     eprintln!("stabilization penalties: K error {err:.1e}");
+    assert!(err < TOL, "{err:e}");
+}
+
+/// The one-sided det J barrier's K, where it acts: the box squeezed vertically to
+/// J = 0.4 (below the barrier's 0.5), then perturbed by up to 0.1 mm.
+#[test]
+fn barrier_stiffness_matches_differences_where_it_acts() {
+    let params = LiquidParams {
+        pressure: PressureSpace::Constant,
+        barrier_penalty: 1e6,
+        ..only(0.0, 0.0, 0.0)
+    };
+    let mut p = perturbed_by(params, weightless(), 1e-4);
+    let mut e = p.body.global_coordinates(&p.q);
+    let mesh = p.body.mesh();
+    let bottom =
+        (0..mesh.node_count()).map(|n| mesh.node_position(n).z).fold(f64::INFINITY, f64::min);
+    for n in 0..mesh.node_count() {
+        let node = &mut e[NODE_DOFS * n..NODE_DOFS * (n + 1)];
+        node[2] = bottom + 0.4 * (node[2] - bottom);
+        for g in 1..4 {
+            node[3 * g + 2] *= 0.4;
+        }
+    }
+    p.q = p.body.free_force(&e);
+    let x = dynamics::Point { q: &p.q, v: &p.v, vdot: &p.a, lambda: &[] };
+    let (_, min_det) = p.body.observe(&p.q, &p.v).map(|o| (o.volume_error, o.min_det)).unwrap();
+    assert!(min_det < 0.45, "the barrier is not active: min det J {min_det}");
+    let force = p.body.global_residual(&x).unwrap().iter().fold(0.0_f64, |m, r| m.max(r.abs()));
+    assert!(force > 1e3, "{force:e}");
+    let err = block_error(&mut p, Block::Stiffness);
+    eprintln!("barrier: K error {err:.1e} at min det J {min_det:.3}");
     assert!(err < TOL, "{err:e}");
 }
 

@@ -32,7 +32,7 @@ use super::internal_tangent::{element_tangent, TangentForm, TangentScratch};
 use super::mass::GlobalMass;
 use super::mesh::{BoxMesh, Mesh, NODE_DOFS};
 use super::motion::TankMotion;
-use super::params::LiquidParams;
+use super::params::{LiquidParams, BARRIER_DET};
 use super::pressure::PressureSpace;
 use super::stabilization::QuadraticPenalty;
 use super::walls::{Dofs, FIXED};
@@ -273,15 +273,17 @@ impl LiquidBody {
     }
 
     /// The penalty pass and, if its order differs, a separate viscous pass; with a
-    /// projected pressure and a stabilization, a pointwise penalty pass of that bulk
-    /// modulus on the penalty's points.
+    /// projected pressure, pointwise passes on the penalty's points for a
+    /// stabilization (that bulk modulus) and a barrier (one-sided below J_b).
     fn passes(mesh: &Mesh, p: &LiquidParams) -> Result<Vec<Pass>, LiquidError> {
         let mut passes = Self::main_passes(mesh, p)?;
-        if p.pressure != PressureSpace::Pointwise && p.stabilization_penalty > 0.0 {
-            let coefficients = InternalCoefficients {
-                bulk_penalty: p.stabilization_penalty,
-                ..InternalCoefficients::default()
-            };
+        if p.pressure == PressureSpace::Pointwise {
+            return Ok(passes);
+        }
+        let pointwise = [(p.stabilization_penalty, None), (p.barrier_penalty, Some(BARRIER_DET))];
+        for (bulk_penalty, barrier) in pointwise.into_iter().filter(|(k, _)| *k > 0.0) {
+            let coefficients =
+                InternalCoefficients { bulk_penalty, barrier, ..InternalCoefficients::default() };
             let quadratures = Arc::clone(&passes[0].quadratures);
             passes.push(Pass { coefficients, quadratures });
         }
@@ -294,6 +296,7 @@ impl LiquidBody {
             volume_damping: p.volume_damping,
             viscosity: 0.0,
             pressure: p.pressure,
+            barrier: None,
         };
         let mut first =
             Pass { coefficients: penalty, quadratures: quadratures(mesh, p.penalty_order)? };

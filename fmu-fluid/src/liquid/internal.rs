@@ -36,9 +36,30 @@ pub struct InternalCoefficients {
     pub viscosity: f64,
     /// Where the penalty pressure lives (module doc).
     pub pressure: PressureSpace,
+    /// A one-sided barrier below this det J (pointwise, no damping): π = k min(J − J_b,
+    /// 0), zero above J_b; None for the two-sided π = k (J − 1).
+    pub barrier: Option<f64>,
 }
 
 impl InternalCoefficients {
+    /// The elastic part of π at det J = `det`: k (J − 1), or k min(J − J_b, 0).
+    #[inline]
+    pub(crate) fn volumetric_stress(&self, det: f64) -> f64 {
+        match self.barrier {
+            None => self.bulk_penalty * (det - 1.0),
+            Some(below) => self.bulk_penalty * (det - below).min(0.0),
+        }
+    }
+
+    /// ∂π/∂J of the elastic part at det J = `det`.
+    #[inline]
+    pub(crate) fn volumetric_slope(&self, det: f64) -> f64 {
+        match self.barrier {
+            Some(below) if det >= below => 0.0,
+            _ => self.bulk_penalty,
+        }
+    }
+
     /// Whether every coefficient is zero (the pass can be skipped).
     pub fn is_zero(&self) -> bool {
         self.bulk_penalty == 0.0 && self.volume_damping == 0.0 && self.viscosity == 0.0
@@ -79,10 +100,10 @@ impl PointKinematics {
         Ok(PointKinematics { det, det_rate, inv, velocity_gradient })
     }
 
-    /// π = k (J − 1) + c J̇ \[Pa\].
+    /// π = k (J − 1) + c J̇ \[Pa\] (or the barrier's).
     #[inline]
     pub(crate) fn penalty_stress(&self, c: &InternalCoefficients) -> f64 {
-        c.bulk_penalty * (self.det - 1.0) + c.volume_damping * self.det_rate
+        c.volumetric_stress(self.det) + c.volume_damping * self.det_rate
     }
 }
 
@@ -146,7 +167,7 @@ fn velocity_gradient(f_dot: &LaneMatrix3, cof: &LaneMatrix3, det: &Lanes) -> Lan
 fn lane_penalty_stress(c: &InternalCoefficients, det: &Lanes, l: &LaneMatrix3) -> Lanes {
     std::array::from_fn(|lane| {
         let det_rate = det[lane] * (l[0][0][lane] + l[1][1][lane] + l[2][2][lane]);
-        c.bulk_penalty * (det[lane] - 1.0) + c.volume_damping * det_rate
+        c.volumetric_stress(det[lane]) + c.volume_damping * det_rate
     })
 }
 

@@ -211,7 +211,7 @@ fn fill_point(
         Some((pi, _)) => (pi, w * j * pi, 0.0, -2.0 / 3.0 * gamma),
         None => {
             let pi = k.penalty_stress(c);
-            let coef_u = w * j * (c.bulk_penalty * j + pi);
+            let coef_u = w * j * (c.volumetric_slope(j) * j + pi);
             (pi, coef_u, c.volume_damping * w * j, c.volume_damping * w * j * j - 2.0 / 3.0 * gamma)
         }
     };

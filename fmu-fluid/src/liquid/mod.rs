@@ -62,7 +62,7 @@ pub use mesh::{BoxMesh, Mesh, NODE_DOFS};
 pub use modal::{ModalBasis, ModalLiquid};
 pub use motion::{FrameLoads, TankMotion, STANDARD_GRAVITY};
 pub use observe::Observation;
-pub use params::LiquidParams;
+pub use params::{LiquidParams, BARRIER_DET};
 pub use pressure::PressureSpace;
 pub use statics::{
     settle, settle_ramped, settle_with_shifts, SettleParams, SettleReport, INITIAL_SHIFT,

@@ -62,7 +62,16 @@ pub struct LiquidParams {
     /// Hourglass penalty k_h \[Pa\] on the node positions
     /// ([`super::stabilization`]). Default 0; ANCF/FFR needs it.
     pub hourglass_penalty: f64,
+    /// With a projected pressure: a one-sided pointwise barrier of this modulus \[Pa\]
+    /// on det J below [`BARRIER_DET`], π = k_b min(J − 0.5, 0). One pressure an element
+    /// holds each element's volume, not each point's, and violent runs fold elements
+    /// inside; the barrier is zero wherever J ≥ 0.5, so sloshing does not feel it.
+    /// Default 0.
+    pub barrier_penalty: f64,
 }
+
+/// The det J below which [`LiquidParams::barrier_penalty`] acts.
+pub const BARRIER_DET: f64 = 0.5;
 
 impl Default for LiquidParams {
     fn default() -> Self {
@@ -79,6 +88,7 @@ impl Default for LiquidParams {
             rotation_penalty: 0.0,
             node_rotation_penalty: 0.0,
             hourglass_penalty: 0.0,
+            barrier_penalty: 0.0,
         }
     }
 }
@@ -102,6 +112,7 @@ impl LiquidParams {
                 "node_rotation_penalty must be non-negative",
             ),
             (finite_nonneg(self.hourglass_penalty), "hourglass_penalty must be non-negative"),
+            (finite_nonneg(self.barrier_penalty), "barrier_penalty must be non-negative"),
             (self.mass_order >= 4, "mass_order below 4 gives a singular mass matrix"),
             (self.penalty_order >= 1, "penalty_order must be at least 1"),
             (self.viscous_order >= 1, "viscous_order must be at least 1"),
