@@ -6,8 +6,9 @@ fmu-fluid/examples/sloshing_box.rs, in two parts:
 
 1. The thesis's forcing, A = 0.1 m (peak 0.65 g): the ANCF meshes of Table 4.1 (1, 8,
    27, 64 elements, walls as fixed coordinates) and a 125-element one, and the
-   ANCF/FFR meshes (27, 64, 125, 216, 512, 1000 elements, the reference conditions
-   of Table 4.2). The vertical position of a top corner node over time (Fig. 4.6), each
+   ANCF/FFR meshes (27, 64, 125, 216, 512, 1000 elements, in fluid.fmu's ancf-ffr
+   element with the walls held exactly; Table 4.2's reference conditions leave that
+   element statically unstable). The vertical position of a top corner node over time (Fig. 4.6), each
    mesh's difference from the finest of its kind, and the CPU times normalized by the
    27-element ANCF/FFR mesh's (Fig. 4.7).
 2. A gentle forcing, A = 1 cm, where linear potential theory holds: the ANCF cubes,
@@ -134,7 +135,7 @@ def finish(fig, axes, title, path):
 def plot_corner(path, runs):
     plt = pyplot()
     fig, axes = plt.subplots(1, 2, figsize=(11, 4), sharey=False)
-    for ax, kind, title in zip(axes, ["ancf", "ffr"], ["(a) ANCF", "(b) ANCF/FFR (Table 4.2)"]):
+    for ax, kind, title in zip(axes, ["ancf", "ffr"], ["(a) ANCF", "(b) ANCF/FFR"]):
         for (k, mesh), r in runs.items():
             if k == kind:
                 n = int(np.prod([int(c) for c in mesh.split("x")]) if "x" in mesh else int(mesh) ** 3)

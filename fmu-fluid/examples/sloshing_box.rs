@@ -6,7 +6,7 @@
 //! ```sh
 //! cargo run --release -p fmu-fluid --example sloshing_box -- OUT_DIR \
 //!     [--duration 4] [--step 0.01] [--amplitude 0.1] [--omega 8] \
-//!     [--ancf 1,2,3,4] [--ffr 3,4,5,6,8] [--conditions translations|exact] [--rotation-penalty 0] \
+//!     [--ancf 1,2,3,4] [--ffr 3,4,5,6,8] [--conditions exact|translations] [--rotation-penalty 0] \
 //!     [--linear-solver ldlt|lu]
 //! ```
 //!
@@ -16,8 +16,9 @@
 //! only that acceleration (the tank frame is the box).
 //!
 //! Walls: the ANCF meshes have their wall coordinates fixed ([`LiquidBody::box_tank`],
-//! the matching continuity conditions); the ANCF/FFR meshes the reference conditions
-//! of Table 4.2 ([`WallConditions::Translations`], or `Exact`). Each run uses the
+//! the matching continuity conditions); the ANCF/FFR meshes, in fluid.fmu's ancf-ffr
+//! element, theirs held exactly ([`WallConditions::Exact`]; the reference conditions of
+//! Table 4.2, `translations`, leave that element statically unstable on 8 × 1 × 4). Each run uses the
 //! integrator fluid.fmu uses (generalized-alpha, ρ∞ = 0.8, steps halved on a Newton
 //! failure, the LDLᵀ of the Newton matrix's symmetric part as for any box; `--linear-solver
 //! lu` the exact LU instead). `--ancf n` is an n × n × n mesh, `--ancf 8x1x8` one of 8 × 1 × 8.
@@ -259,7 +260,7 @@ fn parse(args: Vec<String>) -> Result<Study, Box<dyn Error>> {
         omega: 8.0,
         ancf: [1, 2, 3, 4].map(|n| [n; 3]).to_vec(),
         ffr: [3, 4, 5, 6, 8].map(|n| [n; 3]).to_vec(),
-        conditions: WallConditions::Translations,
+        conditions: WallConditions::Exact,
         rotation_penalty: 0.0,
         linear_solver: LinearSolver::SymmetricLdlt,
     };

@@ -171,7 +171,12 @@ fn tilt_under_lateral_0_3_g((mut body, mut q, _): (LiquidBody, Vec<f64>, usize))
 
 /// The thesis's ANCF/FFR truck mesh (14 × 4 × 2) as fluid.fmu's ancf-ffr builds it.
 fn ffr_truck() -> (LiquidBody, Vec<f64>, usize) {
-    let mesh = TankMesh::new(fluid::tank::TankShape::truck(), 0.5, [14, 4, 2]).unwrap();
+    ffr_truck_meshed([14, 4, 2])
+}
+
+/// The truck's liquid in fluid.fmu's ancf-ffr element, meshed `counts`, settled.
+fn ffr_truck_meshed(counts: [usize; 3]) -> (LiquidBody, Vec<f64>, usize) {
+    let mesh = TankMesh::new(fluid::tank::TankShape::truck(), 0.5, counts).unwrap();
     let params = Coordinates::AncfFfr.liquid_params(LiquidParams::default(), FFR_PENALTIES);
     settled_in(mesh, Coordinates::AncfFfr, params)
 }
@@ -204,6 +209,18 @@ fn ancf_ffr_truck_tank_under_0_3_g_lateral_tilts_a_quarter_short() {
     let [shift, wrench] = tilt_under_lateral_0_3_g(ffr_truck());
     assert!((-0.245..-0.235).contains(&shift), "{shift:e}");
     assert!((0.027..0.029).contains(&wrench), "{wrench:e}");
+}
+
+/// The same refined across the tank, for docs/validation.md: `cargo test --release -p
+/// fmu-fluid --test liquid_cylinder ancf_ffr_tilt_refinement_table -- --ignored
+/// --nocapture`.
+#[test]
+#[ignore = "minutes: up to 4,050 coordinates"]
+fn ancf_ffr_tilt_refinement_table() {
+    for counts in [[14, 6, 3], [14, 8, 4]] {
+        eprintln!("{counts:?}");
+        tilt_under_lateral_0_3_g(ffr_truck_meshed(counts));
+    }
 }
 
 /// A contact-held liquid settled from too fast a march fails, and the next starting

@@ -9,8 +9,10 @@
 
 mod liquid_common;
 
+use fluid::ancf_fidelity::{Coordinates, FFR_PENALTIES};
 use fluid::liquid::{
-    settle_ramped, LiquidBody, LiquidParams, SettleParams, TankMotion, STANDARD_GRAVITY,
+    settle_ramped, BoxMesh, LiquidBody, LiquidParams, SettleParams, TankMotion, WallConditions,
+    STANDARD_GRAVITY,
 };
 use liquid_common::{at_rest, box_block, hydrostatic};
 use nalgebra::Vector3;
@@ -33,7 +35,35 @@ fn surface_slopes(body: &LiquidBody, q: &[f64], top_nodes: &[usize]) -> (f64, f6
 
 fn check(counts: [usize; 3], increments: usize, node_tolerance: f64, gradient_tolerance: f64) {
     let block = box_block(DEPTH, counts);
-    let mut body = LiquidBody::box_tank(&block, LiquidParams::default()).unwrap();
+    let body = LiquidBody::box_tank(&block, LiquidParams::default()).unwrap();
+    let t = tilted(body, &block, increments);
+    // The 1 % of the brief is met by far: at equilibrium the reaction balances m̂ ⊗ b
+    // to the Newton residual.
+    assert!(t.force_error < 1e-6, "force error {:e}", t.force_error);
+    assert!(t.torque_error < 1e-6, "torque error {:e}", t.torque_error);
+    assert!(t.fit_error.abs() < node_tolerance && t.grad_error.abs() < gradient_tolerance, "{t:?}");
+    assert!(t.min_det > 0.5, "min det J {}", t.min_det);
+    assert!(t.cm_error.0 < 5e-3 && t.cm_error.1 < 1e-4, "{:?}", t.cm_error);
+}
+
+/// What [`tilted`] measured.
+#[derive(Debug)]
+struct Tilted {
+    /// Surface tilt by the top nodes' positions and by their gradients, against
+    /// atan 0.3 \[rad\].
+    fit_error: f64,
+    grad_error: f64,
+    /// The wrench against m (g − a) and its moment at the centre of mass.
+    force_error: f64,
+    torque_error: f64,
+    /// The centre of mass's x (relative) and z (\[m\]) against the tilted plane's.
+    cm_error: (f64, f64),
+    min_det: f64,
+}
+
+/// `body` (the liquid of `block`) settled under 0.3 g along x in `increments` steps.
+fn tilted(mut body: LiquidBody, block: &BoxMesh, increments: usize) -> Tilted {
+    let counts = block.counts;
     let (mut q, _) = hydrostatic(&mut body);
     let a = Vector3::new(RATIO * STANDARD_GRAVITY, 0.0, 0.0);
     let target = TankMotion { acceleration: a, ..TankMotion::default() };
@@ -76,15 +106,6 @@ fn check(counts: [usize; 3], increments: usize, node_tolerance: f64, gradient_to
         obs.min_det,
         obs.volume_error
     );
-    // The 1 % of the brief is met by far: at equilibrium the reaction balances m̂ ⊗ b
-    // to the Newton residual.
-    assert!(force_error < 1e-6, "force error {force_error:e}");
-    assert!(torque_error < 1e-6, "torque error {torque_error:e}");
-    assert!(
-        fit_error.abs() < node_tolerance && grad_error.abs() < gradient_tolerance,
-        "tilt {fit} / {grad}"
-    );
-    assert!(obs.min_det > 0.5, "min det J {}", obs.min_det);
     // The liquid under the plane z = h + σx (σ = −a/g, x from the centre) has its centre
     // of mass at x = σL²/(12h), z = h/2 + σ²L²/(24h) above the floor.
     let (l, sigma) = (block.size[0], -RATIO);
@@ -96,7 +117,15 @@ fn check(counts: [usize; 3], increments: usize, node_tolerance: f64, gradient_to
         "  CM x {:.5} vs {cm_x:.5} ({:.1e} relative), z {:.5} vs {cm_z:.5} ({:.1e} m)",
         obs.centre_of_mass[0], cm_error.0, obs.centre_of_mass[2], cm_error.1
     );
-    assert!(cm_error.0 < 5e-3 && cm_error.1 < 1e-4, "{cm_error:?}");
+    Tilted { fit_error, grad_error, force_error, torque_error, cm_error, min_det: obs.min_det }
+}
+
+/// The box in fluid.fmu's ANCF/FFR element, walls held exactly, settled under 0.3 g.
+fn tilted_ffr(counts: [usize; 3]) -> Tilted {
+    let block = box_block(DEPTH, counts);
+    let params = Coordinates::AncfFfr.liquid_params(LiquidParams::default(), FFR_PENALTIES);
+    let body = LiquidBody::box_tank_ffr(&block, params, WallConditions::Exact).unwrap();
+    tilted(body, &block, 30)
 }
 
 #[test]
@@ -111,4 +140,33 @@ fn surface_tilts_to_atan_0_3_on_the_2x1x1_mesh() {
 #[ignore = "25 s in release, over an hour in debug"]
 fn surface_tilts_to_atan_0_3_on_the_4x1x2_mesh() {
     check([4, 1, 2], 30, 0.01, 0.02);
+}
+
+/// ANCF/FFR (fluid.fmu's element), walls held exactly: the surface tilt converges to
+/// atan 0.3 under refinement, about threefold a halving, and the centre of mass with
+/// it (relative errors of its x shift 24.5 %, 7.1 %, 2.1 % on 4 × 1 × 2, 8 × 1 × 4,
+/// 16 × 1 × 8; `ffr_tilt_on_the_16x1x8_mesh`). The nodes' gradients hardly turn
+/// (0.2–0.3° against 16.7°): a node of this element cannot shear, so the surface is
+/// tilted by its node positions. The wrench is m (g − a) to the settle tolerance; its
+/// moment misses the node-rotation penalty's couple, 5e-4 of m |g − a| · 0.5 m.
+#[test]
+fn ffr_surface_tilt_converges_under_refinement() {
+    let coarse = tilted_ffr([4, 1, 2]);
+    let fine = tilted_ffr([8, 1, 4]);
+    for (t, [fit, cm]) in [(&coarse, [0.0687, 0.245]), (&fine, [0.0239, 0.0715])] {
+        assert!((t.fit_error / fit - 1.0).abs() < 0.01, "{t:?}");
+        assert!((t.cm_error.0 / cm - 1.0).abs() < 0.01, "{t:?}");
+        assert!(t.force_error < 1e-8 && t.torque_error < 6e-4, "{t:?}");
+        assert!(t.min_det > 0.55, "{t:?}");
+    }
+}
+
+/// The 16 × 1 × 8 mesh: tilt 16.22° against 16.70°, centre of mass 2.1 % short, within
+/// issue 3's 5 %; det J down to 0.499 at a point, at the edge of the barrier.
+#[test]
+#[ignore = "66 s in release"]
+fn ffr_tilt_on_the_16x1x8_mesh() {
+    let t = tilted_ffr([16, 1, 8]);
+    assert!(t.fit_error.abs() < 0.0085 && t.cm_error.0 < 0.022, "{t:?}");
+    assert!(t.force_error < 1e-8 && t.torque_error < 2e-4, "{t:?}");
 }

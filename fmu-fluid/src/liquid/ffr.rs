@@ -35,7 +35,9 @@
 //! Measured (`liquid_sloshing_frequency`, docs/validation.md): with either condition
 //! and the pointwise penalty the box's first sloshing mode does not converge to
 //! ω² = g k tanh(k h); the element's gradients cannot stretch, so the isochoric
-//! sloshing shape is out of reach of its coordinates.
+//! sloshing shape is out of reach of its coordinates. With one pressure an element and
+//! the penalties of [`super::stabilization`] (fluid.fmu's ancf-ffr) it does, walls
+//! held exactly.
 
 use std::collections::BTreeMap;
 
