@@ -81,25 +81,24 @@ fn penalty_velocity_damping_and_stiffness_match_differences() {
     assert!(d < TOL && k < TOL, "{d:e} {k:e}");
 }
 
-/// The irrotationality penalty's K is its constant matrix k_r R.
+/// The constant quadratic penalties' K (`liquid::stabilization`): the irrotationality
+/// penalty's k_r R, then the node-rotation and hourglass penalties'.
 #[test]
-fn rotation_penalty_stiffness_matches_differences() {
-    let params = LiquidParams { rotation_penalty: 1e4, ..only(0.0, 0.0, 0.0) };
-    let mut p = perturbed(params, weightless());
-    let err = block_error(&mut p, Block::Stiffness);
-    eprintln!("rotation penalty: K error {err:.1e}");
-    assert!(err < TOL, "{err:e}");
-}
-
-/// So are the node-rotation and hourglass penalties' (`liquid::stabilization`).
-#[test]
-fn stabilization_penalties_stiffness_matches_differences() {
-    let params =
-        LiquidParams { node_rotation_penalty: 1e5, hourglass_penalty: 1e2, ..only(0.0, 0.0, 0.0) };
-    let mut p = perturbed(params, weightless());
-    let err = block_error(&mut p, Block::Stiffness);
-    eprintln!("stabilization penalties: K error {err:.1e}");
-    assert!(err < TOL, "{err:e}");
+fn quadratic_penalties_stiffness_matches_differences() {
+    let none = only(0.0, 0.0, 0.0);
+    let cases = [
+        ("rotation penalty", LiquidParams { rotation_penalty: 1e4, ..none }),
+        (
+            "node-rotation and hourglass penalties",
+            LiquidParams { node_rotation_penalty: 1e5, hourglass_penalty: 1e2, ..none },
+        ),
+    ];
+    for (name, params) in cases {
+        let mut p = perturbed(params, weightless());
+        let err = block_error(&mut p, Block::Stiffness);
+        eprintln!("{name}: K error {err:.1e}");
+        assert!(err < TOL, "{name}: {err:e}");
+    }
 }
 
 /// The one-sided det J barrier's K, where it acts: the box squeezed vertically to
