@@ -1,6 +1,7 @@
 //! Constant quadratic penalties on the elements, U = ½ (e − e_o)ᵀ K_el (e − e_o): the
 //! irrotationality penalty of [`super::rotation`] (a study) and the two that make the
-//! one-pressure-an-element ANCF/FFR liquid statically stable without stiffening it.
+//! one-pressure-an-element ANCF/FFR liquid statically stable (its det J barrier is a
+//! pointwise pass, [`super::LiquidParams::barrier_penalty`]).
 //!
 //! With one pressure an element (mean dilatation) the hydrostatic prestress turns two
 //! families of isochoric modes statically unstable (ω² down to −90 ω_th² on the box,
@@ -9,7 +10,8 @@
 //! of the element and for every linear displacement field of a straight one (the
 //! hourglass penalty of a curved one too), so a smooth flow feels them only through
 //! its higher derivatives, and the stiffening they add vanishes under refinement
-//! (measured: the box's first mode +5.8, +1.3, +0.30 % on 4, 8, 16 elements across).
+//! (measured: the box's first mode +5.65, +1.28, +0.29 % on 4, 8, 16 elements across
+//! at depth 0.5 m).
 //!
 //! - **Node rotation** (modulus k_n): ½ k_n Σ_k (V/8) |skew(θ_k − ω_k − w_c)|², where
 //!   θ_k is the rotation of node k's gradients (least squares: θ̃ J_o ≈ J − J_o; in
