@@ -19,7 +19,7 @@ fmu-fluid/examples/sloshing_box.rs, in two parts:
 
 Prints markdown tables (docs/validation.md quotes them) and writes the figures
 docs/img/sloshing_box_corner.png, docs/img/sloshing_box_cpu.png and
-docs/img/sloshing_box_linear.png. --quick runs the small meshes only (a minute).
+docs/img/sloshing_box_linear.png. --quick runs the small meshes only (a few minutes).
 """
 
 import argparse
