@@ -95,10 +95,11 @@ pub struct FfrPenalties {
     /// turn in a round tank (the steady 0.3 g tilt 36 % short at 1e4 Pa).
     pub rotation: f64,
     /// Node rotation k_n: 1e5 Pa. From 1e5 to 1e7 Pa the box's first mode moves by
-    /// under 0.01 % (`liquid_sloshing_frequency`); below 1e5, unstable modes return.
+    /// at most 0.13 points (+5.65 to +5.78 % on 4 × 1 × 2, `liquid_sloshing_frequency`);
+    /// at 1e4 an unstable mode returns on 16 × 1 × 8.
     pub node_rotation: f64,
-    /// Hourglass k_h: 1e2 Pa. 1e1 leaves unstable modes on the box at depth 0.5 m,
-    /// 3e1 does not; the stiffening grows with it (+0.30 % at 1e2, +0.68 % at 1e3 on
+    /// Hourglass k_h: 1e2 Pa. 1e1 and 3e1 leave unstable modes on the box at depth
+    /// 0.5 m; the stiffening grows with it (+0.29 % at 1e2, +0.65 % at 1e3 on
     /// 16 × 1 × 8).
     pub hourglass: f64,
     /// The one-sided det J barrier k_b ([`LiquidParams::barrier_penalty`]): 1e6 Pa,

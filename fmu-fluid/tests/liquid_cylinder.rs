@@ -199,8 +199,8 @@ fn ancf_ffr_truck_tank_at_rest_carries_the_weight() {
 /// node-rotation penalty holds the elements along the walls from turning, as an
 /// irrotational liquid's do not, and four elements across a half disk cannot tilt the
 /// surface without turning them (the same stiffness puts the sloshing mode 9.7 % high,
-/// `liquid_cylinder_sloshing`); refined across it converges (−13 % on 14 × 6 × 3,
-/// −7.3 % on 14 × 8 × 4, at k_n = 1e6 Pa). The contact tractions carry 97.2 % of
+/// `liquid_cylinder_sloshing`); refined across it converges (−12.2 % on 14 × 6 × 3,
+/// −7.0 % on 14 × 8 × 4, `ancf_ffr_tilt_refinement_table`). The contact tractions carry 97.2 % of
 /// m (g − a), the penalty's wall term the rest (fluid.fmu's momentum-balance wrench
 /// counts both); the smallest det J at a point is 0.69.
 #[test]

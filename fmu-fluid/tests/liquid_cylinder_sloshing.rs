@@ -170,7 +170,7 @@ fn ancf_ffr_truck_tank_is_stable_and_sloshes_a_tenth_stiff() {
 /// The ANCF/FFR cross-section refined: `cargo test --release -p fmu-fluid --test
 /// liquid_cylinder_sloshing ffr_refinement_table -- --ignored --nocapture`.
 #[test]
-#[ignore = "a minute: dense eigen-solves of up to 4,050 coordinates"]
+#[ignore = "five minutes: dense eigen-solves of up to 4,050 coordinates"]
 fn ffr_refinement_table() {
     for counts in [[14, 4, 2], [14, 6, 3], [14, 8, 4]] {
         transverse_mode(counts, ffr(FFR_PENALTIES), Coordinates::AncfFfr);
