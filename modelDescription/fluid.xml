@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="tankslosh.fluid" guid="{0d62d589-470a-201e-f06a-f38891134ce7}" description="Liquid cargo in a vehicle tank: takes the tank&apos;s motion, returns the wrench of the liquid on the tank" author="tankslosh" version="0.1.0" generationTool="tankslosh fmi2 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="tankslosh.fluid" guid="{5225a0af-3d1c-f663-9e38-45bb08714eb4}" description="Liquid cargo in a vehicle tank: takes the tank&apos;s motion, returns the wrench of the liquid on the tank" author="tankslosh" version="0.1.0" generationTool="tankslosh fmi2 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="fluid" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="2" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -53,7 +53,7 @@
       <Enumeration>
         <Item name="rigid" value="1" description="Liquid frozen at its fill level (equivalent rigid body)"/>
         <Item name="ancf" value="2" description="ANCF continuum liquid (thesis Ch. 2-3): box tanks with exact walls, curved tanks with penalty contact"/>
-        <Item name="ancf-ffr" value="3" description="ANCF/FFR continuum liquid (thesis Ch. 4): nodal positions and infinitesimal rotations in the tank frame, one pressure an element, held stable by node-rotation and hourglass penalties. Stiff on coarse meshes: on the 112-element truck mesh its transverse sloshing mode is 9.7 % high and a steady 0.3 g tilt 24 % short, converging under refinement; wall friction sticks it (use contact.friction = 0) (docs/validation.md); for comparison with the thesis, not for loads"/>
+        <Item name="ancf-ffr" value="3" description="ANCF/FFR continuum liquid (thesis Ch. 4): nodal positions and infinitesimal rotations in the tank frame, one pressure an element, held stable by node-rotation and hourglass penalties. Needs a finer mesh than ANCF: on the thesis&apos;s 112-element truck mesh a steady 0.3 g tilt is 1.4 % short but a spurious mode at 0.6 of the sloshing frequency takes a fifth of its lateral mass; on 14 x 8 x 4 (mesh.n) the sloshing mode is 2.6 % high and the tilt 0.4 % short; wall friction sticks it (use contact.friction = 0) (docs/validation.md); for comparison with the thesis, not for loads"/>
       </Enumeration>
     </SimpleType>
     <SimpleType name="TankShape" description="Tank geometry">

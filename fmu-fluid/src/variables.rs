@@ -347,7 +347,7 @@ pub fn info() -> &'static ModelInfo {
                 EnumerationType::new("Fidelity", "Liquid model", &[
                     ("rigid", FIDELITY_RIGID, "Liquid frozen at its fill level (equivalent rigid body)"),
                     ("ancf", FIDELITY_ANCF, "ANCF continuum liquid (thesis Ch. 2-3): box tanks with exact walls, curved tanks with penalty contact"),
-                    ("ancf-ffr", FIDELITY_ANCF_FFR, "ANCF/FFR continuum liquid (thesis Ch. 4): nodal positions and infinitesimal rotations in the tank frame, one pressure an element, held stable by node-rotation and hourglass penalties. Stiff on coarse meshes: on the 112-element truck mesh its transverse sloshing mode is 9.7 % high and a steady 0.3 g tilt 24 % short, converging under refinement; wall friction sticks it (use contact.friction = 0) (docs/validation.md); for comparison with the thesis, not for loads"),
+                    ("ancf-ffr", FIDELITY_ANCF_FFR, "ANCF/FFR continuum liquid (thesis Ch. 4): nodal positions and infinitesimal rotations in the tank frame, one pressure an element, held stable by node-rotation and hourglass penalties. Needs a finer mesh than ANCF: on the thesis's 112-element truck mesh a steady 0.3 g tilt is 1.4 % short but a spurious mode at 0.6 of the sloshing frequency takes a fifth of its lateral mass; on 14 x 8 x 4 (mesh.n) the sloshing mode is 2.6 % high and the tilt 0.4 % short; wall friction sticks it (use contact.friction = 0) (docs/validation.md); for comparison with the thesis, not for loads"),
                 ]),
                 EnumerationType::new("TankShape", "Tank geometry", &[
                     ("cylinder", SHAPE_CYLINDER, "Horizontal cylinder with flat ends (truck, thesis Fig. 2.3)"),

@@ -182,38 +182,36 @@ fn ffr_truck_meshed(counts: [usize; 3]) -> (LiquidBody, Vec<f64>, usize) {
 }
 
 /// ANCF/FFR, the hydrostatic balance. Reached: the contact tractions carry the mesh's
-/// weight to 3.0e-3 (the node-rotation penalty's wall term, which acts between the
+/// weight to 1.8e-3 (the node-rotation penalty's wall term, which acts between the
 /// liquid and the walls, carries the rest: fluid.fmu reports the momentum balance for
 /// ancf-ffr, which counts it), the torque that of the force at the centre of mass to
-/// 2e-14, the volume to the penalty's −p̄/k (3.6e-5), the wall penetration 0.50 mm
+/// 3e-14, the volume to the penalty's −p̄/k (3.6e-5), the wall penetration 0.42 mm
 /// (14 iterations).
 #[test]
 fn ancf_ffr_truck_tank_at_rest_carries_the_weight() {
     let mesh = TankMesh::new(fluid::tank::TankShape::truck(), 0.5, [14, 4, 2]).unwrap();
     let errors = hydrostatics_of(mesh, 0.83, ffr_truck());
-    assert_each_below(errors, [3.1e-3, 7e-5, 1e-12, 4e-5, 5.1e-4]);
+    assert_each_below(errors, [1.9e-3, 7e-5, 1e-12, 4e-5, 4.3e-4]);
 }
 
-/// ANCF/FFR under the steady 0.3 g fails issue 3's 5 % on the thesis's mesh: the
-/// centre of mass moves 24 % less than the theory's (−77.1 against −101.5 mm). The
-/// node-rotation penalty holds the elements along the walls from turning, as an
-/// irrotational liquid's do not, and four elements across a half disk cannot tilt the
-/// surface without turning them (the same stiffness puts the sloshing mode 9.7 % high,
-/// `liquid_cylinder_sloshing`); refined across it converges (−12.2 % on 14 × 6 × 3,
-/// −7.0 % on 14 × 8 × 4, `ancf_ffr_tilt_refinement_table`). The contact tractions carry 97.2 % of
-/// m (g − a), the penalty's wall term the rest (fluid.fmu's momentum-balance wrench
-/// counts both); the smallest det J at a point is 0.69.
+/// ANCF/FFR under the steady 0.3 g passes issue 3's 5 % on the thesis's mesh: the
+/// centre of mass moves 1.4 % less than the theory's (−100.1 against −101.5 mm). The
+/// liquid tilts its surface by turning about the tank's axis, which the node-rotation
+/// penalty leaves free: the wall nodes' gradients turn with the wall they slide along.
+/// (Tying them to their element's turn as well held it 24 % short.) The contact
+/// tractions carry 98.6 % of m (g − a), the penalty's wall term the rest (fluid.fmu's
+/// momentum-balance wrench counts both); the smallest det J at a point is 0.95.
 #[test]
 #[ignore = "8 s in release"]
-fn ancf_ffr_truck_tank_under_0_3_g_lateral_tilts_a_quarter_short() {
+fn ancf_ffr_truck_tank_under_0_3_g_lateral_tilts_within_2_percent() {
     let [shift, wrench] = tilt_under_lateral_0_3_g(ffr_truck());
-    assert!((-0.245..-0.235).contains(&shift), "{shift:e}");
-    assert!((0.027..0.029).contains(&wrench), "{wrench:e}");
+    assert!((-0.015..-0.013).contains(&shift), "{shift:e}");
+    assert!((0.013..0.015).contains(&wrench), "{wrench:e}");
 }
 
 /// The same refined across the tank, for docs/validation.md: `cargo test --release -p
 /// fmu-fluid --test liquid_cylinder ancf_ffr_tilt_refinement_table -- --ignored
-/// --nocapture`.
+/// --nocapture` (−0.73 % on 14 × 6 × 3, −0.43 % on 14 × 8 × 4).
 #[test]
 #[ignore = "minutes: up to 4,050 coordinates"]
 fn ancf_ffr_tilt_refinement_table() {

@@ -83,10 +83,22 @@ fn half_disk_first_mode() -> (f64, f64) {
     (lambda, fraction)
 }
 
-/// The settled truck liquid's transverse sloshing mode: the lowest mode with more than
-/// 5 % of the liquid's lateral effective mass. Returns (ω / ω_th − 1, its mass over the
-/// theory's − 1, the lowest ω² over ω_th²).
-fn transverse_mode(counts: [usize; 3], params: LiquidParams, coordinates: Coordinates) -> [f64; 3] {
+/// The settled truck liquid's lateral modes against the theory's first: each as
+/// [ω / ω_th − 1, its lateral effective mass over the theory's − 1].
+struct TransverseModes {
+    /// The lowest mode with more than 5 % of the liquid's lateral effective mass.
+    first: [f64; 2],
+    /// The mode with the most of it (the sloshing mode, where the first is spurious).
+    heaviest: [f64; 2],
+    /// The lowest ω² over ω_th² (negative: statically unstable).
+    lowest: f64,
+}
+
+fn transverse_modes(
+    counts: [usize; 3],
+    params: LiquidParams,
+    coordinates: Coordinates,
+) -> TransverseModes {
     let shape = TankShape::truck();
     let TankShape::Cylinder { radius, .. } = shape else { unreachable!() };
     let (lambda, theory_fraction) = half_disk_first_mode();
@@ -95,9 +107,13 @@ fn transverse_mode(counts: [usize; 3], params: LiquidParams, coordinates: Coordi
         tank_body(TankMesh::new(shape, 0.5, counts).unwrap(), params, coordinates);
     let modes = modes_at_rest(&mut body, &q, 1);
     let w2 = &modes.omega_squared;
-    let slosh = (0..w2.len())
-        .filter(|&i| w2[i] > 1e-2 * omega_th * omega_th && modes.mass_fraction[i] > 0.05)
-        .min_by(|&a, &b| w2[a].total_cmp(&w2[b]))
+    let massive = || {
+        (0..w2.len())
+            .filter(|&i| w2[i] > 1e-2 * omega_th * omega_th && modes.mass_fraction[i] > 0.05)
+    };
+    let first = massive().min_by(|&a, &b| w2[a].total_cmp(&w2[b])).expect("a sloshing mode");
+    let heaviest = massive()
+        .max_by(|&a, &b| modes.mass_fraction[a].total_cmp(&modes.mass_fraction[b]))
         .expect("a sloshing mode");
     let lowest = w2.iter().copied().fold(f64::INFINITY, f64::min) / (omega_th * omega_th);
     // Where else the lateral mass sits below 2 ω_th (a split sloshing mode shows here).
@@ -108,11 +124,8 @@ fn transverse_mode(counts: [usize; 3], params: LiquidParams, coordinates: Coordi
         .collect();
     band.sort_by(|a, b| a.0.total_cmp(&b.0));
     eprintln!("modes below 2 ω_th with over 1 % of the lateral mass (ω, mass): {band:.3?}");
-    let error = [
-        w2[slosh].sqrt() / omega_th - 1.0,
-        modes.mass_fraction[slosh] / theory_fraction - 1.0,
-        lowest,
-    ];
+    let error =
+        |i: usize| [w2[i].sqrt() / omega_th - 1.0, modes.mass_fraction[i] / theory_fraction - 1.0];
     eprintln!(
         "{coordinates:?} {counts:?}, k_r {:.0e} Pa, k_n {:.0e} Pa, k_h {:.0e} Pa: ω = {:.4} rad/s against {omega_th:.4} \
          ({:+.2} %), effective mass {:.4} against {theory_fraction:.4}, lowest ω²/ω_th² \
@@ -120,12 +133,12 @@ fn transverse_mode(counts: [usize; 3], params: LiquidParams, coordinates: Coordi
         params.rotation_penalty,
         params.node_rotation_penalty,
         params.hourglass_penalty,
-        w2[slosh].sqrt(),
-        100.0 * error[0],
-        modes.mass_fraction[slosh],
+        w2[first].sqrt(),
+        100.0 * error(first)[0],
+        modes.mass_fraction[first],
         modes.asymmetry
     );
-    error
+    TransverseModes { first: error(first), heaviest: error(heaviest), lowest }
 }
 
 #[test]
@@ -138,12 +151,13 @@ fn the_rayleigh_ritz_theory_is_the_literature_value() {
 /// The thesis's 48-element mesh: −0.36 % in frequency, −0.2 % in effective mass.
 #[test]
 fn ancf_truck_tank_sloshes_at_the_half_full_canal_frequency() {
-    let [omega, mass, lowest] =
-        transverse_mode([6, 4, 2], LiquidParams::default(), Coordinates::Ancf);
+    let modes = transverse_modes([6, 4, 2], LiquidParams::default(), Coordinates::Ancf);
+    let [omega, mass] = modes.first;
     assert!((-0.0037..-0.0035).contains(&omega), "{omega:e}");
     assert!(mass.abs() < 3e-3, "{mass:e}");
+    assert_eq!(modes.first, modes.heaviest);
     // The isochoric near-zero modes of the ANCF liquid (docs/validation.md), no worse.
-    assert!(lowest > -4e-4, "{lowest:e}");
+    assert!(modes.lowest > -4e-4, "{:e}", modes.lowest);
 }
 
 fn ffr(penalties: FfrPenalties) -> LiquidParams {
@@ -151,20 +165,41 @@ fn ffr(penalties: FfrPenalties) -> LiquidParams {
 }
 
 /// The thesis's 112-element ANCF/FFR mesh (14 × 4 × 2, 1,350 coordinates) with
-/// fluid.fmu's default penalties: statically stable, one transverse mode, 9.7 % stiff
-/// with the effective mass 11 % short (four elements across a half disk; it converges,
-/// `ffr_refinement_table`). The earlier element (the irrotationality penalty at 1e4 Pa
-/// in place of the node-rotation and hourglass ones) was 22.7 % stiff.
+/// fluid.fmu's default penalties: statically stable, but four elements across a half
+/// disk split the lateral mass. A spurious mode at 2.42 rad/s (−40 %) takes 18 % of
+/// the theory's, the wall layer turning about the axis against the core (the wall
+/// nodes' gradients follow the wall, so nothing holds that turn but gravity), and the
+/// sloshing mode is 14.5 % stiff with 72 % of it. Refined they merge
+/// (`ancf_ffr_truck_tank_sloshes_within_3_percent_refined`). Tying the wall nodes to
+/// their element's turn too kept one mode (+9.7 %) but held the steady tilt
+/// (`liquid_cylinder`); the irrotationality penalty at 1e4 Pa in place of both
+/// penalties was 22.7 % stiff.
 #[test]
-fn ancf_ffr_truck_tank_is_stable_and_sloshes_a_tenth_stiff() {
-    let [omega, mass, lowest] =
-        transverse_mode([14, 4, 2], ffr(FFR_PENALTIES), Coordinates::AncfFfr);
-    assert!((0.096..0.098).contains(&omega), "{omega:e}");
-    assert!((-0.11..-0.10).contains(&mass), "{mass:e}");
-    assert!(lowest > 0.16, "{lowest:e}");
+fn ancf_ffr_truck_tank_is_stable_and_splits_its_sloshing_mode() {
+    let modes = transverse_modes([14, 4, 2], ffr(FFR_PENALTIES), Coordinates::AncfFfr);
+    let ([omega, mass], [slosh, slosh_mass]) = (modes.first, modes.heaviest);
+    assert!((-0.397..-0.396).contains(&omega), "{omega:e}");
+    assert!((-0.824..-0.822).contains(&mass), "{mass:e}");
+    assert!((0.145..0.146).contains(&slosh), "{slosh:e}");
+    assert!((-0.279..-0.277).contains(&slosh_mass), "{slosh_mass:e}");
+    assert!(modes.lowest > 0.033, "{:e}", modes.lowest);
     let earlier = FfrPenalties { rotation: 1e4, node_rotation: 0.0, hourglass: 0.0, barrier: 0.0 };
-    let [omega, _, _] = transverse_mode([14, 4, 2], ffr(earlier), Coordinates::AncfFfr);
+    let [omega, _] = transverse_modes([14, 4, 2], ffr(earlier), Coordinates::AncfFfr).first;
     assert!((0.226..0.228).contains(&omega), "{omega:e}");
+}
+
+/// Issue 6's sloshing check on 14 × 8 × 4 (4,050 coordinates): one transverse mode,
+/// 2.6 % stiff with its effective mass 4.6 % short; no other mode below 2 ω_th has
+/// 1 % of the lateral mass.
+#[test]
+#[ignore = "two minutes: a dense eigen-solve of 4,050 coordinates"]
+fn ancf_ffr_truck_tank_sloshes_within_3_percent_refined() {
+    let modes = transverse_modes([14, 8, 4], ffr(FFR_PENALTIES), Coordinates::AncfFfr);
+    let [omega, mass] = modes.first;
+    assert!((0.025..0.026).contains(&omega), "{omega:e}");
+    assert!((-0.047..-0.045).contains(&mass), "{mass:e}");
+    assert_eq!(modes.first, modes.heaviest);
+    assert!(modes.lowest > 0.019, "{:e}", modes.lowest);
 }
 
 /// The ANCF/FFR cross-section refined: `cargo test --release -p fmu-fluid --test
@@ -173,7 +208,7 @@ fn ancf_ffr_truck_tank_is_stable_and_sloshes_a_tenth_stiff() {
 #[ignore = "five minutes: dense eigen-solves of up to 4,050 coordinates"]
 fn ffr_refinement_table() {
     for counts in [[14, 4, 2], [14, 6, 3], [14, 8, 4]] {
-        transverse_mode(counts, ffr(FFR_PENALTIES), Coordinates::AncfFfr);
+        transverse_modes(counts, ffr(FFR_PENALTIES), Coordinates::AncfFfr);
     }
 }
 
@@ -184,6 +219,6 @@ fn ffr_refinement_table() {
 #[ignore = "minutes: dense eigen-solves of up to 3,780 coordinates"]
 fn ancf_refinement_table() {
     for counts in [[6, 8, 4], [6, 6, 3]] {
-        transverse_mode(counts, LiquidParams::default(), Coordinates::Ancf);
+        transverse_modes(counts, LiquidParams::default(), Coordinates::Ancf);
     }
 }

@@ -13,22 +13,26 @@
 //! (measured: the box's first mode +5.65, +1.28, +0.29 % on 4, 8, 16 elements across
 //! at depth 0.5 m).
 //!
-//! - **Node rotation** (modulus k_n): ½ k_n Σ_k (V/8) |skew(θ_k − ω_k − w_c)|², where
-//!   θ_k is the rotation of node k's gradients (least squares: θ̃ J_o ≈ J − J_o; in
-//!   ANCF/FFR coordinates exactly the node's θ), w_c the rotation of the trilinear field
-//!   of the node positions at the element centre (axial vector of skew F_c), and ω_k
-//!   the turn a wall imposes on a node sliding along it, Σ n × (W u_k) over the walls
-//!   through the node (W = ∂n/∂r): sliding along a curved wall turns the gradients
-//!   with the wall however irrotational the flow, so only the rest is penalized. It
-//!   removes the circulation modes of the nodal gradients.
+//! - **Node rotation** (modulus k_n): ½ k_n Σ_k (V/8) |skew(θ_k − w_c)|², where θ_k is
+//!   the rotation of node k's gradients (least squares: θ̃ J_o ≈ J − J_o; in ANCF/FFR
+//!   coordinates exactly the node's θ) and w_c the rotation of the trilinear field of
+//!   the node positions at the element centre (axial vector of skew F_c). It removes
+//!   the circulation modes of the nodal gradients. On a wall (normal n, W = ∂n/∂r) the
+//!   wall, not the element, sets the components of θ_k across n: a node sliding by u_k
+//!   turns its tangent plane with the wall by n × (W u_k), whatever the flow, so those
+//!   components are held to that turn, and only the spin about a lone wall's normal is
+//!   held to w_c (on an edge or a corner the walls set all three). So a rigid turn of
+//!   the liquid about a round tank's axis, which is how the surface tilts under a
+//!   steady lateral load, costs nothing; tying the wall nodes to ω_k + w_c instead
+//!   held it (the truck's 0.3 g tilt 24 % short, docs/validation.md).
 //! - **Hourglass** (modulus k_h): ½ k_h V^{1/3} Σ_α |Σ_k γ_αk x_k|² with the four
 //!   Flanagan–Belytschko (1981) vectors γ_α = h_α − Σ_i (h_α · X_i) b_i of the reference
 //!   node positions X (h_α the ξη, ηζ, ζξ, ξηζ sign patterns, b_i = ∂N_i/∂X at the
 //!   centre), so that γ_α · X = 0 for every linear field. It removes the hourglass modes
 //!   the prestress makes unstable.
 //!
-//! Both are Lagrangian and linear in e: exact tangents, no state. ω_k is measured from
-//! the tank's walls, so the node-rotation penalty also acts between the liquid and the
+//! Both are Lagrangian and linear in e: exact tangents, no state. The wall turn is
+//! measured from the tank's walls, so the node-rotation penalty also acts between the liquid and the
 //! tank, which is why ANCF/FFR reports the momentum-balance wrench
 //! ([`super::LiquidSystem::wrench`]).
 
@@ -176,47 +180,93 @@ fn volume(quadrature: &ElementQuadrature) -> f64 {
     quadrature.points().iter().map(|p| p.weight).sum()
 }
 
-/// K of ½ Σ_k (V/8) |skew(θ_k − ω_k − w_c)|² (module doc), |skew a|² = 2 |a|².
+/// K of ½ Σ_k (V/8) |skew(θ_k − w_c)|² off the walls and of its wall form on them
+/// (module doc), |skew a|² = 2 |a|².
 fn node_rotation_matrix(
     quadrature: &ElementQuadrature,
     e_o: &ElementCoordinates,
     walls: &[&[WallFrame]; NODE_COUNT],
 ) -> Mat<f64> {
     let (_, b) = centre_gradients(e_o);
+    let centre = centre_rotation_rows(&b);
     let mut r = Mat::zeros(COORDINATE_COUNT, COORDINATE_COUNT);
     for (node, node_walls) in walls.iter().enumerate() {
-        // θ = P vec(J − J_o), P = (AᵀA)⁻¹Aᵀ, A = −[J̃_o1; J̃_o2; J̃_o3] (θ × J = −J̃ θ).
-        let mut a = SMatrix::<f64, 9, 3>::zeros();
-        for c in 0..3 {
-            a.fixed_view_mut::<3, 3>(3 * c, 0).copy_from(&(-slot(e_o, node, c + 1).cross_matrix()));
-        }
-        let p = (a.transpose() * a).try_inverse().expect("a node's gradients span a plane")
-            * a.transpose();
-        // Wall turn: ω = C u, C = Σ ñ W.
-        let c: Matrix3<f64> =
-            node_walls.iter().map(|w| w.normal.cross_matrix() * w.shape_operator).sum();
-        let rows: [Row; 3] = std::array::from_fn(|d| {
-            let mut row = [0.0; COORDINATE_COUNT];
-            for g in 0..3 {
-                for i in 0..3 {
-                    row[3 * shape_index(node, g + 1) + i] = p[(d, 3 * g + i)];
+        let theta = gradient_rotation_rows(e_o, node);
+        let spin = difference(&theta, &centre);
+        let rows: Vec<Row> = match node_walls {
+            [] => spin.to_vec(),
+            _ => {
+                // Each wall fixes the two components of θ across its normal to its turn
+                // n × (W u); the spin about a lone wall's normal follows the element.
+                let u = position_rows(node);
+                let mut rows = Vec::with_capacity(7);
+                for w in node_walls.iter() {
+                    let across = Matrix3::identity() - w.normal * w.normal.transpose();
+                    let turn = w.normal.cross_matrix() * w.shape_operator;
+                    rows.extend(difference(&times(&across, &theta), &times(&turn, &u)));
                 }
+                if let [w] = node_walls {
+                    rows.push(times(&w.normal.transpose(), &spin)[0]);
+                }
+                rows
             }
-            for i in 0..3 {
-                row[3 * shape_index(node, 0) + i] -= c[(d, i)];
-            }
-            // w_c,d = ½ (F_nm − F_mn), (d, m, n) cyclic, F_c = Σ_k x_k ⊗ b_k.
-            let (m, n) = ((d + 1) % 3, (d + 2) % 3);
-            for (k, bk) in b.iter().enumerate() {
-                let at = 3 * shape_index(k, 0);
-                row[at + n] -= 0.5 * bk[m];
-                row[at + m] += 0.5 * bk[n];
-            }
-            row
-        });
+        };
         add_gram(&mut r, 2.0 * volume(quadrature) / NODE_COUNT as f64, &rows);
     }
     r
+}
+
+/// θ of node `node` as rows: θ = P vec(J − J_o), P = (AᵀA)⁻¹Aᵀ, A = −[J̃_o1; J̃_o2;
+/// J̃_o3] (θ × J = −J̃ θ), the least-squares rotation of its gradients.
+fn gradient_rotation_rows(e_o: &ElementCoordinates, node: usize) -> [Row; 3] {
+    let mut a = SMatrix::<f64, 9, 3>::zeros();
+    for c in 0..3 {
+        a.fixed_view_mut::<3, 3>(3 * c, 0).copy_from(&(-slot(e_o, node, c + 1).cross_matrix()));
+    }
+    let p =
+        (a.transpose() * a).try_inverse().expect("a node's gradients span a plane") * a.transpose();
+    std::array::from_fn(|d| {
+        let mut row = [0.0; COORDINATE_COUNT];
+        for g in 0..3 {
+            for i in 0..3 {
+                row[3 * shape_index(node, g + 1) + i] = p[(d, 3 * g + i)];
+            }
+        }
+        row
+    })
+}
+
+/// w_c as rows: w_c,d = ½ (F_nm − F_mn), (d, m, n) cyclic, F_c = Σ_k x_k ⊗ b_k.
+fn centre_rotation_rows(b: &[Vector3<f64>; NODE_COUNT]) -> [Row; 3] {
+    std::array::from_fn(|d| {
+        let mut row = [0.0; COORDINATE_COUNT];
+        let (m, n) = ((d + 1) % 3, (d + 2) % 3);
+        for (k, bk) in b.iter().enumerate() {
+            let at = 3 * shape_index(k, 0);
+            row[at + n] += 0.5 * bk[m];
+            row[at + m] -= 0.5 * bk[n];
+        }
+        row
+    })
+}
+
+/// The position of node `node` as rows.
+fn position_rows(node: usize) -> [Row; 3] {
+    std::array::from_fn(|d| {
+        let mut row = [0.0; COORDINATE_COUNT];
+        row[3 * shape_index(node, 0) + d] = 1.0;
+        row
+    })
+}
+
+/// The rows of a − b.
+fn difference(a: &[Row; 3], b: &[Row; 3]) -> [Row; 3] {
+    std::array::from_fn(|d| std::array::from_fn(|j| a[d][j] - b[d][j]))
+}
+
+/// The rows of m a, for an R × 3 matrix m.
+fn times<const R: usize>(m: &SMatrix<f64, R, 3>, a: &[Row; 3]) -> [Row; R] {
+    std::array::from_fn(|d| std::array::from_fn(|j| (0..3).map(|c| m[(d, c)] * a[c][j]).sum()))
 }
 
 /// K of ½ V^{1/3} Σ_α Σ_i (Σ_k γ_αk x_k,i)² (module doc).

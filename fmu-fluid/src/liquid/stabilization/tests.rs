@@ -127,7 +127,7 @@ fn the_node_rotation_penalty_holds_one_node_turning_alone() {
 
 /// A node sliding along the truck's shell with its gradients turned with the wall
 /// (what contact makes it do) is not penalized; the same slide with the gradients
-/// left alone is.
+/// left alone is, by the turn it missed, (V/8) (s/R)².
 #[test]
 fn a_node_sliding_along_a_curved_wall_turns_with_it_unpenalized() {
     let shape = crate::tank::TankShape::truck();
@@ -151,12 +151,39 @@ fn a_node_sliding_along_a_curved_wall_turns_with_it_unpenalized() {
         let at = 3 * shape_index(0, s);
         d.as_mut_slice()[at..at + 3].copy_from_slice((turn * slot(&e_o, 0, s)).as_slice());
     }
-    // What is left is the element's own turn w_c from the one node's slide, at every
-    // node: ΔF_c = s ŷ ⊗ b_0, so w_c = ½ s (−b_0,z, 0, b_0,x).
+    // What is left is the element's own turn w_c from the one node's slide, ΔF_c =
+    // s ŷ ⊗ b_0, so w_c = ½ s (−b_0,z, 0, b_0,x): all of it at the seven nodes off the
+    // wall, its spin about the wall's normal −ẑ at node 0.
     let (_, b) = centre_gradients(&e_o);
     let w_c_squared = 0.25 * slide * slide * (b[0][0].powi(2) + b[0][2].powi(2));
-    let residual = 0.5 * 2.0 * volume(&q) / 8.0 * (NODE_COUNT as f64) * w_c_squared;
+    let spin_squared = 0.25 * slide * slide * b[0][0].powi(2);
+    let residual = 0.5 * 2.0 * volume(&q) / 8.0 * (7.0 * w_c_squared + spin_squared);
     let turned = energy(&k, &d);
-    assert!(bare > 2.0 * turned, "bare {bare:e}, turned {turned:e}");
     assert!((turned / residual - 1.0).abs() < 1e-9, "{turned:e} vs {residual:e}");
+    let missed = volume(&q) / 8.0 * (slide / radius).powi(2);
+    assert!(((bare - turned) / missed - 1.0).abs() < 1e-9, "{bare:e} − {turned:e} vs {missed:e}");
+}
+
+/// A rigid turn of the truck's wall element about the tank's axis (how the liquid's
+/// surface tilts under a steady lateral load) is not penalized: its wall nodes slide
+/// along the shell and their gradients turn with it. About a parallel axis 0.1 m off,
+/// the wall nodes' slides no longer match their turn, and it is.
+#[test]
+fn a_wall_element_turning_about_the_tank_axis_is_unpenalized() {
+    let shape = crate::tank::TankShape::truck();
+    let (e_o, q) = elements().swap_remove(0);
+    let walls: Vec<Vec<WallFrame>> =
+        (0..NODE_COUNT).map(|k| walls_at(&shape, &slot(&e_o, k, 0), ON_WALL)).collect();
+    assert!(walls.iter().filter(|w| !w.is_empty()).count() >= 2);
+    let node_walls: [&[WallFrame]; NODE_COUNT] = std::array::from_fn(|k| walls[k].as_slice());
+    let k = node_rotation_matrix(&q, &e_o, &node_walls);
+    let turn = Vector3::new(1e-3, 0.0, 0.0).cross_matrix();
+    let about = |axis: Vector3<f64>| {
+        mapped(&e_o, |x| x + turn * (x - axis), Matrix3::identity() + turn) - e_o
+    };
+    let on_axis = relative_energy(&k, &about(Vector3::zeros()));
+    let off_axis = relative_energy(&k, &about(Vector3::new(0.0, 0.0, 0.1)));
+    eprintln!("on the axis {on_axis:e}, off it {off_axis:e}");
+    assert!(on_axis < 1e-16, "{on_axis:e}");
+    assert!(off_axis > 1.2e-3, "{off_axis:e}");
 }
