@@ -56,10 +56,10 @@ impl LiquidSystem {
     /// contact's reaction for the full ANCF body; the momentum balance for a reduced
     /// liquid (whose truncated basis leaves out the wall pressure's stiff modes) and
     /// for ANCF/FFR coordinates, whose node-rotation penalty acts between the liquid
-    /// and the walls (`liquid::stabilization`: 0.3 % of the weight at rest) and whose
-    /// FFR restriction puts a couple on the liquid, both of which the contact form
-    /// misses (with the earlier irrotationality penalty, in the prescribed lane change:
-    /// the roll torque 73 % RMS off ANCF's instead of 120 %).
+    /// and the walls (`liquid::stabilization`: 0.18 % of the truck's weight at rest)
+    /// and whose FFR restriction puts a couple on the liquid, both of which the contact
+    /// form misses (with the earlier irrotationality penalty, in the prescribed lane
+    /// change: the roll torque 73 % RMS off ANCF's instead of 120 %).
     pub fn wrench(&mut self, x: &Point) -> Result<LiquidWrench, LiquidError> {
         match self {
             LiquidSystem::Full(b) if b.ffr_basis().is_some() => b.inertial_wrench(x),
