@@ -62,11 +62,15 @@ def cell(errors):
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    parser.add_argument("--master", default=str(ROOT / "target/release/master"))
+    parser.add_argument("--master", help="default: this checkout's, built first")
     parser.add_argument("--table", default="out/vehicle_fidelities.md")
     args = parser.parse_args()
-    if not pathlib.Path(args.master).exists():
-        subprocess.run(["cargo", "build", "--release", "-p", "master"], check=True, cwd=ROOT)
+    if args.master is None:
+        # Always (a no-op when fresh): the monolithic run links fluid.fmu's model into
+        # the master, which refuses FMUs built from other sources than its own.
+        subprocess.run(["cargo", "build", "--release", "-q", "-p", "master"], check=True,
+                       cwd=ROOT)
+        args.master = str(ROOT / "target/release/master")
     walls = []
     for label, scene, _, extra in SCENES:
         walls.append(run(args.master, scene, extra))
