@@ -32,8 +32,8 @@
 //!   the prestress makes unstable.
 //!
 //! Both are Lagrangian and linear in e: exact tangents, no state. The wall turn is
-//! measured from the tank's walls, so the node-rotation penalty also acts between the liquid and the
-//! tank, which is why ANCF/FFR reports the momentum-balance wrench
+//! measured from the tank's walls, so the node-rotation penalty also acts between the
+//! liquid and the tank, which is why ANCF/FFR reports the momentum-balance wrench
 //! ([`super::LiquidSystem::wrench`]).
 
 use faer::Mat;
@@ -193,24 +193,21 @@ fn node_rotation_matrix(
     for (node, node_walls) in walls.iter().enumerate() {
         let theta = gradient_rotation_rows(e_o, node);
         let spin = difference(&theta, &centre);
-        let rows: Vec<Row> = match node_walls {
-            [] => spin.to_vec(),
-            _ => {
-                // Each wall fixes the two components of θ across its normal to its turn
-                // n × (W u); the spin about a lone wall's normal follows the element.
-                let u = position_rows(node);
-                let mut rows = Vec::with_capacity(7);
-                for w in node_walls.iter() {
-                    let across = Matrix3::identity() - w.normal * w.normal.transpose();
-                    let turn = w.normal.cross_matrix() * w.shape_operator;
-                    rows.extend(difference(&times(&across, &theta), &times(&turn, &u)));
-                }
-                if let [w] = node_walls {
-                    rows.push(times(&w.normal.transpose(), &spin)[0]);
-                }
-                rows
-            }
-        };
+        // Each wall fixes the two components of θ across its normal to its turn
+        // n × (W u); the spin about a lone wall's normal (all of θ off the walls)
+        // follows the element.
+        let u = position_rows(node);
+        let mut rows: Vec<Row> = Vec::new();
+        for w in node_walls.iter() {
+            let across = Matrix3::identity() - w.normal * w.normal.transpose();
+            let turn = w.normal.cross_matrix() * w.shape_operator;
+            rows.extend(difference(&times(&across, &theta), &times(&turn, &u)));
+        }
+        match node_walls {
+            [] => rows.extend(spin),
+            [w] => rows.push(times(&w.normal.transpose(), &spin)[0]),
+            _ => {}
+        }
         add_gram(&mut r, 2.0 * volume(quadrature) / NODE_COUNT as f64, &rows);
     }
     r
