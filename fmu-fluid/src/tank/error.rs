@@ -15,4 +15,10 @@ pub enum GeometryError {
     /// A quadrature rule was asked for with no points or more than the rule offers.
     #[error("quadrature points must be in 1..={max}, got {0}", max = crate::quadrature::MAX_GAUSS_POINTS)]
     QuadraturePoints(usize),
+    /// Sloshing needs a free surface: a fill strictly between 0 and 1.
+    #[error("sloshing modes need a free surface: fill in (0, 1), got {0}")]
+    NoFreeSurface(f64),
+    /// Gravity's magnitude \[m/s²\] is zero, negative or not finite.
+    #[error("gravity must be positive and finite, got {0} m/s^2")]
+    InvalidGravity(f64),
 }
