@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="tankslosh.fluid" guid="{1436270a-5790-ec9d-84ae-d8d0d73ca717}" description="Liquid cargo in a vehicle tank: takes the tank&apos;s motion, returns the wrench of the liquid on the tank" author="tankslosh" version="0.1.0" generationTool="tankslosh fmi2 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="tankslosh.fluid" guid="{7346c755-0a3f-d259-388b-052f1ab05c4e}" description="Liquid cargo in a vehicle tank: takes the tank&apos;s motion, returns the wrench of the liquid on the tank" author="tankslosh" version="0.1.0" generationTool="tankslosh fmi2 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="fluid" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="2" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -56,7 +56,7 @@
       <Enumeration>
         <Item name="rigid" value="1" description="Liquid frozen at its fill level (equivalent rigid body)"/>
         <Item name="ancf" value="2" description="ANCF continuum liquid (thesis Ch. 2-3): box tanks with exact walls, curved tanks with penalty contact"/>
-        <Item name="ancf-ffr" value="3" description="ANCF/FFR continuum liquid (thesis Ch. 4): nodal positions and infinitesimal rotations in the tank frame, one pressure an element, held stable by node-rotation and hourglass penalties. Needs a finer mesh than ANCF: on the thesis&apos;s 112-element truck mesh a steady 0.3 g tilt is 1.4 % short but a spurious mode at 0.6 of the sloshing frequency takes a fifth of its lateral mass; on 14 x 8 x 4 (mesh.n) the sloshing mode is 2.6 % high and the tilt 0.4 % short; wall friction sticks it (use contact.friction = 0) (docs/validation.md); for comparison with the thesis, not for loads"/>
+        <Item name="ancf-ffr" value="3" description="ANCF/FFR continuum liquid (thesis Ch. 4): nodal positions and infinitesimal rotations in the tank frame, one pressure an element, held stable by node-rotation and hourglass penalties. Needs a finer mesh than ANCF: on the thesis&apos;s 112-element truck mesh a steady 0.3 g tilt is 1.4 % short but a spurious mode at 0.6 of the sloshing frequency takes a fifth of its lateral mass; on 14 x 8 x 4 (mesh.n) the sloshing mode is 2.6 % high and the tilt 0.4 % short (docs/validation.md); for comparison with the thesis, not for loads"/>
       </Enumeration>
     </SimpleType>
     <SimpleType name="InputAxes" description="Convention of the motion inputs">
@@ -327,8 +327,8 @@
       <Real min="0.0" start="1000000000.0"/>
     </ScalarVariable>
     <!-- 62 -->
-    <ScalarVariable name="contact.friction" valueReference="55" description="ancf, curved tanks: Coulomb friction coefficient between liquid and wall (thesis Sec. 3.3.1: 0.5)" causality="parameter" variability="fixed" initial="exact">
-      <Real min="0.0" start="0.5"/>
+    <ScalarVariable name="contact.friction" valueReference="55" description="ancf, curved tanks: Coulomb friction coefficient between liquid and wall; 0: water slides, held back by the wall&apos;s viscous layer alone (0.5 reproduces the thesis, Sec. 3.3.1, and holds a tilted surface at rest)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.0" start="0.0"/>
     </ScalarVariable>
     <!-- 63 -->
     <ScalarVariable name="solver.tolerance" valueReference="56" description="ancf: Newton tolerance of each internal step, relative to the liquid&apos;s coordinates (positions in m, gradients), with the same value as the absolute part in m for coordinates near zero" causality="parameter" variability="fixed" initial="exact">
@@ -450,6 +450,10 @@
     <ScalarVariable name="solver.max_step_time" valueReference="78" description="ancf: most wall-clock time of one communication step (0: no limit); past it fmi2DoStep returns fmi2Discard with the reason. Off by default: a limit makes the result depend on the machine&apos;s speed" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0.0" start="0.0"/>
     </ScalarVariable>
+    <!-- 93 -->
+    <ScalarVariable name="contact.layer_frequency" valueReference="79" description="ancf: frequency the wall&apos;s viscous (Stokes) boundary layer is tuned to, a wall shear rho sqrt(nu omega / 2) per unit slip velocity; 0: the geometric mean of the tank&apos;s first lateral and longitudinal sloshing frequencies (potential theory)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" min="0.0" start="0.0"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -477,15 +481,15 @@
       <Unknown index="90" dependencies="16 17 18 19 23 24 25 26 27 28 29 30 31 73 74 75 76 77 78 79 80 81 82 83 84"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="32" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 73 74 75 76 77 78 79 80 81 82 83 84 91 92"/>
-      <Unknown index="33" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 73 74 75 76 77 78 79 80 81 82 83 84 91 92"/>
-      <Unknown index="34" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 73 74 75 76 77 78 79 80 81 82 83 84 91 92"/>
-      <Unknown index="35" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 73 74 75 76 77 78 79 80 81 82 83 84 91 92"/>
-      <Unknown index="36" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 73 74 75 76 77 78 79 80 81 82 83 84 91 92"/>
-      <Unknown index="37" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 73 74 75 76 77 78 79 80 81 82 83 84 91 92"/>
-      <Unknown index="38" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 91 92"/>
-      <Unknown index="39" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 91 92"/>
-      <Unknown index="40" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 91 92"/>
+      <Unknown index="32" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 73 74 75 76 77 78 79 80 81 82 83 84 91 92 93"/>
+      <Unknown index="33" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 73 74 75 76 77 78 79 80 81 82 83 84 91 92 93"/>
+      <Unknown index="34" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 73 74 75 76 77 78 79 80 81 82 83 84 91 92 93"/>
+      <Unknown index="35" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 73 74 75 76 77 78 79 80 81 82 83 84 91 92 93"/>
+      <Unknown index="36" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 73 74 75 76 77 78 79 80 81 82 83 84 91 92 93"/>
+      <Unknown index="37" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 73 74 75 76 77 78 79 80 81 82 83 84 91 92 93"/>
+      <Unknown index="38" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 91 92 93"/>
+      <Unknown index="39" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 91 92 93"/>
+      <Unknown index="40" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 91 92 93"/>
       <Unknown index="41" dependencies="2 3 4 5 6 7"/>
       <Unknown index="42" dependencies="2 3 4 5 6 7 8 9"/>
       <Unknown index="43" dependencies="2 3 4 5 6 7 8 9"/>
@@ -495,19 +499,19 @@
       <Unknown index="47" dependencies="2 3 4 5 6 7 8 9"/>
       <Unknown index="48" dependencies="2 3 4 5 6 7 8 9"/>
       <Unknown index="49" dependencies="2 3 4 5 6 7 8 9"/>
-      <Unknown index="65" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 91 92"/>
-      <Unknown index="66" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 91 92"/>
-      <Unknown index="67" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 91 92"/>
-      <Unknown index="68" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 91 92"/>
-      <Unknown index="69" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 91 92"/>
-      <Unknown index="70" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 91 92"/>
-      <Unknown index="71" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 91 92"/>
-      <Unknown index="85" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 73 74 75 76 77 78 79 80 81 82 83 84 91 92"/>
-      <Unknown index="86" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 73 74 75 76 77 78 79 80 81 82 83 84 91 92"/>
-      <Unknown index="87" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 73 74 75 76 77 78 79 80 81 82 83 84 91 92"/>
-      <Unknown index="88" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 73 74 75 76 77 78 79 80 81 82 83 84 91 92"/>
-      <Unknown index="89" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 73 74 75 76 77 78 79 80 81 82 83 84 91 92"/>
-      <Unknown index="90" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 73 74 75 76 77 78 79 80 81 82 83 84 91 92"/>
+      <Unknown index="65" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 91 92 93"/>
+      <Unknown index="66" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 91 92 93"/>
+      <Unknown index="67" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 91 92 93"/>
+      <Unknown index="68" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 91 92 93"/>
+      <Unknown index="69" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 91 92 93"/>
+      <Unknown index="70" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 91 92 93"/>
+      <Unknown index="71" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 91 92 93"/>
+      <Unknown index="85" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 73 74 75 76 77 78 79 80 81 82 83 84 91 92 93"/>
+      <Unknown index="86" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 73 74 75 76 77 78 79 80 81 82 83 84 91 92 93"/>
+      <Unknown index="87" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 73 74 75 76 77 78 79 80 81 82 83 84 91 92 93"/>
+      <Unknown index="88" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 73 74 75 76 77 78 79 80 81 82 83 84 91 92 93"/>
+      <Unknown index="89" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 73 74 75 76 77 78 79 80 81 82 83 84 91 92 93"/>
+      <Unknown index="90" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 73 74 75 76 77 78 79 80 81 82 83 84 91 92 93"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -5,7 +5,7 @@
 //!
 //! ```sh
 //! cargo run --release -p fmu-fluid --features export --example prescribed_motion -- \
-//!     MOTION.csv OUT.csv [--start 0] [--stop 1] [--interval 0.01] [--mesh 6,4,2] [--solver-step 0.01] [--tolerance 1e-6] [--fill 0.5] [--modes 0] [--friction 0.5] [--reuse-jacobian] [--ffr] [--rotation-penalty 0] [--node-rotation-penalty 1e5] [--hourglass-penalty 1e2]
+//!     MOTION.csv OUT.csv [--start 0] [--stop 1] [--interval 0.01] [--mesh 6,4,2] [--solver-step 0.01] [--tolerance 1e-6] [--fill 0.5] [--modes 0] [--friction 0] [--layer-frequency 0] [--reuse-jacobian] [--ffr] [--rotation-penalty 0] [--node-rotation-penalty 1e5] [--hourglass-penalty 1e2]
 //! ```
 //!
 //! MOTION.csv is a CSV of the FMI cross-check rules (fmpy's `write_csv`): a `time` column
@@ -31,7 +31,8 @@ use std::fmt::Write as _;
 use std::time::Instant;
 
 use fluid::ancf_fidelity::{
-    AncfLiquid, AncfOutputs, AncfSetup, Coordinates, FfrPenalties, FFR_PENALTIES, NEWTON_TOLERANCE,
+    AncfLiquid, AncfOutputs, AncfSetup, Coordinates, FfrPenalties, WallLayer, FFR_PENALTIES,
+    NEWTON_TOLERANCE,
 };
 use fluid::liquid::{ContactParams, LiquidParams, TankMotion};
 use fluid::tank::TankShape;
@@ -160,6 +161,7 @@ struct Options {
     fill: f64,
     modes: usize,
     friction: f64,
+    layer_frequency: f64,
     reuse_jacobian: bool,
     coordinates: Coordinates,
     penalties: FfrPenalties,
@@ -180,6 +182,7 @@ fn options() -> Result<Options, Box<dyn Error>> {
         fill: 0.5,
         modes: 0,
         friction: ContactParams::default().friction,
+        layer_frequency: 0.0,
         reuse_jacobian: false,
         coordinates: Coordinates::Ancf,
         penalties: FFR_PENALTIES,
@@ -203,6 +206,7 @@ fn options() -> Result<Options, Box<dyn Error>> {
             "--fill" => o.fill = value()?.parse()?,
             "--modes" => o.modes = value()?.parse()?,
             "--friction" => o.friction = value()?.parse()?,
+            "--layer-frequency" => o.layer_frequency = value()?.parse()?,
             "--rotation-penalty" => o.penalties.rotation = value()?.parse()?,
             "--node-rotation-penalty" => o.penalties.node_rotation = value()?.parse()?,
             "--hourglass-penalty" => o.penalties.hourglass = value()?.parse()?,
@@ -244,14 +248,22 @@ fn main() -> Result<(), Box<dyn Error>> {
     let o = options()?;
     let table = Table::read(&o.motion)?;
     // fluid.fmu's start values with fidelity = ancf: the half-full truck tank
-    // (variables.rs), the mesh and internal step as given.
+    // (variables.rs), the mesh and internal step as given, the wall layer as
+    // fluid.fmu tunes it.
+    let params = o.coordinates.liquid_params(LiquidParams::default(), o.penalties);
+    let gravity = Vector3::from(GRAVITY).norm();
+    let layer = WallLayer::new(&TankShape::truck(), o.fill, gravity, &params, o.layer_frequency)?;
     let setup = AncfSetup {
         coordinates: o.coordinates,
         shape: TankShape::truck(),
         fill: o.fill,
         counts: o.mesh,
-        params: o.coordinates.liquid_params(LiquidParams::default(), o.penalties),
-        contact: ContactParams { friction: o.friction, ..ContactParams::default() },
+        params,
+        contact: ContactParams {
+            friction: o.friction,
+            wall_shear: layer.shear,
+            ..ContactParams::default()
+        },
         step: o.solver_step,
         tolerance: o.tolerance,
         reuse_jacobian: o.reuse_jacobian,

@@ -27,11 +27,11 @@ use dynamics::{
 use nalgebra::DMatrix;
 
 use crate::liquid::{
-    settle_ramped, settle_with_shifts, BoxMesh, Contact, ContactParams, Dofs, FfrBasis, LiquidBody,
-    LiquidParams, LiquidSystem, ModalBasis, Observation, PressureSpace, SettleParams, TankMesh,
-    TankMotion, WallConditions, Wrench, INITIAL_SHIFT,
+    settle_ramped, settle_with_shifts, stokes_layer_shear, BoxMesh, Contact, ContactParams, Dofs,
+    FfrBasis, LiquidBody, LiquidParams, LiquidSystem, ModalBasis, Observation, PressureSpace,
+    SettleParams, TankMesh, TankMotion, WallConditions, Wrench, INITIAL_SHIFT, WALL_TOLERANCE,
 };
-use crate::tank::TankShape;
+use crate::tank::{SloshAxis, TankShape};
 use derivatives::{past_len, Balance, Past};
 pub use derivatives::{FrameInputs, WrenchRates};
 
@@ -81,6 +81,58 @@ pub const NEWTON_TOLERANCE: f64 = 1e-6;
 /// prescribed lane change measured 2 as good as 3 or 4 (Newton iterations within
 /// 1 %); see docs/performance.md for what it saves.
 const ANDERSON_DEPTH: usize = 2;
+
+/// The wall's viscous boundary layer of a liquid in a tank: the frequency it is tuned
+/// to and the shear coefficient that follows ([`crate::liquid::stokes_layer_shear`]).
+///
+/// A Stokes layer's shear per unit slip grows as √ω, and one linear coefficient has to
+/// serve every mode. The default tunes it to the geometric mean of the first lateral
+/// and the first longitudinal sloshing frequencies (potential theory,
+/// [`TankShape::sloshing_mode`]), so that each of the two modes is damped within a
+/// factor (ω_lat/ω_long)^¼ of its own boundary layer's: 1.27 on the half-full truck
+/// (4.00 and 1.53 rad/s), 1.41 on the rail car (3.27 and 0.83). A tank full to the
+/// roof (fill ≥ 0.95) has no sloshing worth the name; it is tuned as at 0.95.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct WallLayer {
+    /// ω the layer is tuned to \[rad/s\].
+    pub omega: f64,
+    /// c = ρ √(ν ω / 2) \[Pa·s/m\].
+    pub shear: f64,
+}
+
+/// The highest fill whose sloshing modes tune the wall layer (see [`WallLayer`]).
+const LAYER_FILL_LIMIT: f64 = 0.95;
+
+impl WallLayer {
+    /// The layer of `params`'s liquid (density, viscosity) in `shape` at `fill` under
+    /// gravity `gravity` \[m/s²\], tuned to `frequency` \[rad/s\] (0: the default).
+    pub fn new(
+        shape: &TankShape,
+        fill: f64,
+        gravity: f64,
+        params: &LiquidParams,
+        frequency: f64,
+    ) -> Result<WallLayer, String> {
+        let omega = if frequency > 0.0 {
+            frequency
+        } else if params.viscosity == 0.0 {
+            return Ok(WallLayer { omega: 0.0, shear: 0.0 });
+        } else {
+            let fill = fill.min(LAYER_FILL_LIMIT);
+            let mode = |axis| {
+                shape.sloshing_mode(fill, gravity, axis).map(|m| m.omega).map_err(|e| {
+                    format!("contact.layer_frequency = 0: no sloshing frequency to tune to: {e}")
+                })
+            };
+            (mode(SloshAxis::Lateral)? * mode(SloshAxis::Longitudinal)?).sqrt()
+        };
+        if !omega.is_finite() {
+            return Err(format!("contact.layer_frequency = {frequency} must be finite"));
+        }
+        let shear = stokes_layer_shear(params.density, params.viscosity, omega);
+        Ok(WallLayer { omega, shear })
+    }
+}
 
 /// The element's coordinates: fully parameterized ANCF (`fidelity = ancf`), or
 /// ANCF/FFR (`fidelity = ancf-ffr`: a node's position and an infinitesimal rotation
@@ -235,19 +287,14 @@ impl AncfSetup {
     }
 
     /// The liquid body: in a box the walls imposed exactly (fixed ANCF coordinates, or
-    /// held FFR translations and tilts), in a curved tank held by contact alone.
+    /// held FFR translations and tilts) with the wall's viscous layer as a shear-only
+    /// contact, in a curved tank held by contact alone.
     fn body(&self) -> Result<LiquidBody, String> {
         let fail = |e: crate::liquid::LiquidError| format!("ancf liquid: {e}");
         if let TankShape::Box { length, width, height } = self.shape {
             let block =
                 BoxMesh::in_box_tank(length, width, height, self.fill * height, self.counts);
-            let body = match self.coordinates {
-                Coordinates::Ancf => LiquidBody::box_tank(&block, self.params),
-                Coordinates::AncfFfr => {
-                    LiquidBody::box_tank_ffr(&block, self.params, WallConditions::Exact)
-                }
-            };
-            return body.map_err(fail);
+            return self.box_body(&block).map_err(fail);
         }
         let mesh = TankMesh::new(self.shape, self.fill, self.counts)
             .map_err(fail)?
@@ -265,6 +312,30 @@ impl AncfSetup {
                 .and_then(|basis| LiquidBody::ffr(mesh, basis, self.params, Some(contact))),
         };
         body.map_err(fail)
+    }
+
+    /// A box tank's liquid: the walls exact, and their viscous layer (if any) as a
+    /// contact without normal stiffness or Coulomb friction.
+    fn box_body(&self, block: &BoxMesh) -> Result<LiquidBody, crate::liquid::LiquidError> {
+        let (mesh, walls) = (block.build()?, block.walls());
+        let layer = (self.contact.wall_shear > 0.0).then(|| ContactParams {
+            stiffness: 0.0,
+            damping: 0.0,
+            friction: 0.0,
+            ..self.contact
+        });
+        let contact = layer.map(|p| Contact::new(&mesh, self.shape, p)).transpose()?;
+        match (self.coordinates, contact) {
+            (Coordinates::Ancf, None) => LiquidBody::box_tank(block, self.params),
+            (Coordinates::Ancf, Some(c)) => {
+                let dofs = Dofs::walls(&mesh, &walls, WALL_TOLERANCE)?;
+                LiquidBody::with_contact(mesh, dofs, self.params, c)
+            }
+            (Coordinates::AncfFfr, contact) => {
+                let basis = FfrBasis::new(&mesh, &walls, WallConditions::Exact, WALL_TOLERANCE)?;
+                LiquidBody::ffr(mesh, basis, self.params, contact)
+            }
+        }
     }
 
     /// Coordinates the integrator advances for a liquid of `n`: n, or the modes.
@@ -592,6 +663,16 @@ impl AncfLiquid {
             }
         }
         Ok(())
+    }
+
+    /// Kinetic plus potential energy of the liquid relative to the tank at the current
+    /// state \[J\] ([`crate::liquid::LiquidBody::potential_energy`]).
+    pub fn energy(&self) -> Result<f64, String> {
+        let o = self
+            .body
+            .observe(&self.state.q, &self.state.v)
+            .map_err(|e| format!("ancf observation: {e}"))?;
+        Ok(o.kinetic_energy + self.body.potential_energy(&self.state.q))
     }
 
     /// Wrench and observables at the current state and motion.

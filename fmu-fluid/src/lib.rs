@@ -6,6 +6,7 @@
 //! - [`model`]: the model behind the FMI layer; with the `export` feature the crate's
 //!   cdylib is fluid.fmu's binary.
 
+pub mod analysis;
 pub mod ancf;
 pub mod ancf_fidelity;
 pub mod body_axes;

@@ -16,7 +16,8 @@ use nalgebra::{Quaternion, UnitQuaternion, Vector3};
 use num_dual::{Dual2_64, Dual64};
 
 use crate::ancf_fidelity::{
-    AdvanceError, AncfLiquid, AncfSetup, Coordinates, FfrPenalties, FrameInputs, WrenchRates,
+    AdvanceError, AncfLiquid, AncfSetup, Coordinates, FfrPenalties, FrameInputs, WallLayer,
+    WrenchRates,
 };
 use crate::body_axes::world_motion;
 use crate::liquid::{self, ContactParams, LiquidParams};
@@ -47,6 +48,7 @@ struct Ports {
     contact_friction: u32,
     max_substeps: u32,
     max_step_time: u32,
+    layer_frequency: u32,
     volume_error: u32,
     min_det_j: u32,
     kinetic_energy: u32,
@@ -113,6 +115,7 @@ fn ports() -> &'static Ports {
             contact_friction: t.real_vr("contact.friction"),
             max_substeps: t.integer_vr("solver.max_substeps"),
             max_step_time: t.real_vr("solver.max_step_time"),
+            layer_frequency: t.real_vr("contact.layer_frequency"),
             volume_error: t.real_vr("liquid.volume_error"),
             min_det_j: t.real_vr("liquid.min_det_j"),
             kinetic_energy: t.real_vr("liquid.kinetic_energy"),
@@ -216,9 +219,13 @@ fn ancf_setup(
     if !(step.is_finite() && step > 0.0) {
         return Err(ModelError::Invalid(format!("solver.step = {step} must be positive")));
     }
+    let gravity = Vector3::from(p.gravity.map(r)).norm();
+    let layer = WallLayer::new(shape, fill, gravity, &params, r(p.layer_frequency))
+        .map_err(ModelError::Invalid)?;
     let contact = ContactParams {
         stiffness: r(p.contact_stiffness),
         friction: r(p.contact_friction),
+        wall_shear: layer.shear,
         ..ContactParams::default()
     };
     contact.validate().map_err(|e| ModelError::Invalid(e.to_string()))?;

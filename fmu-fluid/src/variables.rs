@@ -204,7 +204,7 @@ fn ancf_parameters() -> Vec<Var> {
         .range(Some(0.0), None),
         Var::parameter(
             "contact.friction",
-            "ancf, curved tanks: Coulomb friction coefficient between liquid and wall (thesis Sec. 3.3.1: 0.5)",
+            "ancf, curved tanks: Coulomb friction coefficient between liquid and wall; 0: water slides, held back by the wall's viscous layer alone (0.5 reproduces the thesis, Sec. 3.3.1, and holds a tilted surface at rest)",
             "",
             contact.friction,
         )
@@ -370,6 +370,18 @@ fn body_axes() -> Vec<Var> {
     v
 }
 
+/// Parameters added after the table was first published (appended so that earlier
+/// value references stay).
+fn later_parameters() -> Vec<Var> {
+    vec![Var::parameter(
+        "contact.layer_frequency",
+        "ancf: frequency the wall's viscous (Stokes) boundary layer is tuned to, a wall shear rho sqrt(nu omega / 2) per unit slip velocity; 0: the geometric mean of the tank's first lateral and longitudinal sloshing frequencies (potential theory)",
+        "rad/s",
+        0.0,
+    )
+    .range(Some(0.0), None)]
+}
+
 fn calculated_parameters() -> Vec<Var> {
     let geometry = || Depends::On(geometry_parameters());
     let shape_only = Depends::On(geometry_parameters()[..6].to_vec());
@@ -429,6 +441,7 @@ fn variables() -> Vec<Var> {
         solver_statistics(),
         body_axes(),
         budget_parameters(),
+        later_parameters(),
     ]
     .concat()
 }
@@ -446,7 +459,7 @@ pub fn info() -> &'static ModelInfo {
                 EnumerationType::new("Fidelity", "Liquid model", &[
                     ("rigid", FIDELITY_RIGID, "Liquid frozen at its fill level (equivalent rigid body)"),
                     ("ancf", FIDELITY_ANCF, "ANCF continuum liquid (thesis Ch. 2-3): box tanks with exact walls, curved tanks with penalty contact"),
-                    ("ancf-ffr", FIDELITY_ANCF_FFR, "ANCF/FFR continuum liquid (thesis Ch. 4): nodal positions and infinitesimal rotations in the tank frame, one pressure an element, held stable by node-rotation and hourglass penalties. Needs a finer mesh than ANCF: on the thesis's 112-element truck mesh a steady 0.3 g tilt is 1.4 % short but a spurious mode at 0.6 of the sloshing frequency takes a fifth of its lateral mass; on 14 x 8 x 4 (mesh.n) the sloshing mode is 2.6 % high and the tilt 0.4 % short; wall friction sticks it (use contact.friction = 0) (docs/validation.md); for comparison with the thesis, not for loads"),
+                    ("ancf-ffr", FIDELITY_ANCF_FFR, "ANCF/FFR continuum liquid (thesis Ch. 4): nodal positions and infinitesimal rotations in the tank frame, one pressure an element, held stable by node-rotation and hourglass penalties. Needs a finer mesh than ANCF: on the thesis's 112-element truck mesh a steady 0.3 g tilt is 1.4 % short but a spurious mode at 0.6 of the sloshing frequency takes a fifth of its lateral mass; on 14 x 8 x 4 (mesh.n) the sloshing mode is 2.6 % high and the tilt 0.4 % short (docs/validation.md); for comparison with the thesis, not for loads"),
                 ]),
                 EnumerationType::new("InputAxes", "Convention of the motion inputs", &[
                     ("world", AXES_WORLD, "tank.*: position, orientation quaternion, velocities and accelerations in the world frame (DESIGN.md's port contract); wrench.* in the world frame"),

@@ -1,7 +1,7 @@
 //! Fluid–tank penalty contact (thesis Sec. 2.5, 3.3, 4.4): geometry of the three tank
-//! shapes, the analytic (dual-number) tangent against central differences, friction
-//! that opposes slip, no force without penetration, and a liquid block held by
-//! contact alone settling to the hydrostatic wrench.
+//! shapes, the analytic (dual-number) tangent against central differences, the wall's
+//! viscous layer and the thesis's friction opposing slip, no force away from the wall,
+//! and a liquid block held by contact alone settling to the hydrostatic wrench.
 
 mod liquid_common;
 
@@ -25,10 +25,34 @@ const TOL: f64 = 1e-6;
 /// The box tank of the sloshing box: 1 m × 1 m × 1 m.
 const BOX: TankShape = TankShape::Box { length: 1.0, width: 1.0, height: 1.0 };
 
+/// Every term of the law: the thesis's friction, and a viscous layer exaggerated (a
+/// hundred thousand times water's) with a band wide enough that the perturbed points
+/// sit in it, so that its tangent terms show against the normal pressure's.
+fn every_term() -> ContactParams {
+    ContactParams {
+        friction: THESIS_FRICTION,
+        wall_shear: 1e5,
+        wall_band: 5e-3,
+        ..Default::default()
+    }
+}
+
+/// The thesis's Coulomb coefficient (Sec. 3.3.1).
+const THESIS_FRICTION: f64 = 0.5;
+
 /// A body of `block` with nothing fixed, held by contact with `tank` only.
 fn contact_body(block: &BoxMesh, tank: TankShape, liquid: LiquidParams) -> LiquidBody {
+    contact_body_with(block, tank, liquid, ContactParams::default())
+}
+
+fn contact_body_with(
+    block: &BoxMesh,
+    tank: TankShape,
+    liquid: LiquidParams,
+    params: ContactParams,
+) -> LiquidBody {
     let mesh = block.build().unwrap();
-    let contact = Contact::new(&mesh, tank, ContactParams::default()).unwrap();
+    let contact = Contact::new(&mesh, tank, params).unwrap();
     let dofs = Dofs::from_mask(&vec![false; mesh.coordinate_count()]);
     LiquidBody::with_contact(mesh, dofs, liquid, contact).unwrap()
 }
@@ -45,7 +69,7 @@ fn weightless(body: &mut LiquidBody) {
 /// K and D errors of the contact tangent of `block` in `tank`, at the reference
 /// coordinates perturbed by `scale` \[m\] and random velocities up to 0.2 m/s.
 fn tangent_errors(block: BoxMesh, tank: TankShape, scale: f64) -> (f64, f64, usize) {
-    let mut body = contact_body(&block, tank, contact_only());
+    let mut body = contact_body_with(&block, tank, contact_only(), every_term());
     weightless(&mut body);
     let mut rng = Lcg(11);
     let n = body.dofs().free_count();
@@ -121,11 +145,11 @@ fn penetration_of_each_wall_is_the_distance() {
     assert!((roof - 1e-3).abs() < 1e-12, "the roof is a wall too");
 }
 
-/// A point pressed 1 mm into the floor and sliding along +x at 0.5 m/s: the friction
-/// traction points along −x, and is μ p_n to within the smoothing.
+/// A point pressed 1 mm into the floor and sliding along +x at 0.5 m/s: the thesis's
+/// friction traction points along −x, and is μ p_n to within the smoothing.
 #[test]
 fn friction_opposes_slip() {
-    let p = ContactParams::default();
+    let p = ContactParams { friction: THESIS_FRICTION, ..ContactParams::default() };
     let law = ContactLaw { tank: BOX, params: p };
     let r = Vector3::new(0.1, 0.2, -0.501);
     let v = Vector3::new(0.5, 0.0, 0.0);
@@ -148,7 +172,8 @@ fn sliding_block_drags_the_tank_along() {
         size: Vector3::new(0.6, 0.6, 0.3),
         counts: [2, 1, 1],
     };
-    let mut body = contact_body(&block, BOX, contact_only());
+    let params = ContactParams { friction: THESIS_FRICTION, ..ContactParams::default() };
+    let mut body = contact_body_with(&block, BOX, contact_only(), params);
     weightless(&mut body);
     let q = body.reference_coordinates();
     let mut v = vec![0.0; q.len()];
@@ -157,8 +182,8 @@ fn sliding_block_drags_the_tank_along() {
     }
     let a = vec![0.0; q.len()];
     let w = body.wrench(&Point { q: &q, v: &v, vdot: &a, lambda: &[] }).unwrap();
-    let pressure = ContactParams::default().stiffness * 1e-3_f64.powf(1.5);
-    let expected = ContactParams::default().friction * pressure * 0.36;
+    let pressure = params.stiffness * 1e-3_f64.powf(1.5);
+    let expected = THESIS_FRICTION * pressure * 0.36;
     eprintln!(
         "sliding block: force on tank {:?} N, μ p_n A = {expected:.1} N",
         w.tank.force.as_slice()
@@ -166,6 +191,33 @@ fn sliding_block_drags_the_tank_along() {
     assert!(w.tank.force.x > 0.0, "{:?}", w.tank.force);
     assert!((w.tank.force.x - expected).abs() < 1e-3 * expected, "{:?}", w.tank.force);
     assert!((w.tank.force.z + pressure * 0.36).abs() < 1e-9 * expected, "{:?}", w.tank.force);
+}
+
+/// Water's wall: no friction, the viscous layer's shear −c v_t on the wall whether
+/// the liquid presses on it or not, fading over the band inside it, and nothing
+/// normal to the wall from the layer.
+#[test]
+fn the_viscous_layer_opposes_slip_on_the_wall_and_fades_inside() {
+    let c = fluid::liquid::stokes_layer_shear(1000.0, 1e-3, 4.0);
+    assert!((c - 2f64.sqrt()).abs() < 1e-15, "{c}: √(ρ μ ω / 2) = √2 Pa·s/m");
+    let p = ContactParams { wall_shear: c, ..ContactParams::default() };
+    assert_eq!(p.friction, 0.0, "water slides: no Coulomb friction by default");
+    let law = ContactLaw { tank: BOX, params: p };
+    let v = Vector3::new(0.5, -0.2, 0.0);
+    let at = |depth: f64| law.traction(&Vector3::new(0.1, 0.2, -0.5 - depth), &v);
+    // Pressed 1 mm into the floor: the pressure and the whole shear.
+    let pressed = at(1e-3);
+    let pn = p.stiffness * 1e-3_f64.powf(1.5);
+    assert!((pressed - Vector3::new(-c * v.x, -c * v.y, pn)).norm() < 1e-12 * pn, "{pressed:?}");
+    // On the wall and half the band inside it: the shear, then half of it (σ = ½:
+    // σ²(3 − 2σ) = ½), no normal force.
+    assert_eq!(at(0.0), -c * v);
+    let half = at(-0.5 * p.wall_band);
+    assert!((half + 0.5 * c * v).norm() < 1e-15, "{half:?}");
+    assert_eq!(at(-1.01 * p.wall_band), Vector3::zeros());
+    // The normal velocity is not the layer's: moving straight off the wall, no shear.
+    let off = law.traction(&Vector3::new(0.1, 0.2, -0.5), &Vector3::new(0.0, 0.0, 0.3));
+    assert_eq!(off, Vector3::zeros());
 }
 
 /// Inside the tank (a 5 mm gap on every side, perturbed by up to 1 mm) the body with

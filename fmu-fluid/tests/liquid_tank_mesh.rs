@@ -78,18 +78,19 @@ fn check_fills(shape: TankShape, counts: [usize; 3], max_error: [f64; 5], min_de
 
 #[test]
 fn truck_meshes_fills_0_1_to_0_9_are_valid_and_hold_the_liquid_volume() {
-    // Measured: −7.32e-6, −2.86e-5, −6.58e-5, −1.404e-4, −3.505e-4; det 0.0812 … 0.1625.
-    let max_error = [7.4e-6, 2.9e-5, 6.6e-5, 1.41e-4, 3.51e-4];
-    check_fills(TankShape::truck(), [6, 4, 2], max_error, [0.081, 0.090, 0.103, 0.123, 0.162]);
+    // Measured: −7.32e-6, −2.86e-5, −6.58e-5, −7.289e-4 (the corners lifted above half
+    // full, section.rs), −3.505e-4; det 0.0812 … 0.1625 (0.0966 at 0.7).
+    let max_error = [7.4e-6, 2.9e-5, 6.6e-5, 7.3e-4, 3.51e-4];
+    check_fills(TankShape::truck(), [6, 4, 2], max_error, [0.081, 0.090, 0.103, 0.096, 0.162]);
 }
 
 #[test]
 fn rail_car_meshes_fills_0_1_to_0_9_are_valid_and_hold_the_liquid_volume() {
-    // Measured: −6.58e-5, −2.104e-4, −4.297e-4, −7.821e-4, −1.4271e-3 (the coarse 4 × 2
-    // section cannot follow the heads' √ profile at the seam; fill 0.9 is over 0.1 %);
-    // det 0.0656 … 0.1317.
-    let max_error = [6.6e-5, 2.11e-4, 4.3e-4, 7.83e-4, 1.428e-3];
-    check_fills(TankShape::rail_car(), [4, 4, 2], max_error, [0.065, 0.073, 0.083, 0.099, 0.131]);
+    // Measured: −6.58e-5, −2.104e-4, −4.297e-4, −1.3516e-3 (the corners lifted above
+    // half full, section.rs), −1.4271e-3 (the coarse 4 × 2 section cannot follow the
+    // heads' √ profile at the seam; fills 0.7 and 0.9 are over 0.1 %); det 0.0656 … 0.1317.
+    let max_error = [6.6e-5, 2.11e-4, 4.3e-4, 1.352e-3, 1.428e-3];
+    check_fills(TankShape::rail_car(), [4, 4, 2], max_error, [0.065, 0.073, 0.083, 0.078, 0.131]);
 }
 
 /// Flat ends: the volume error is the cross-section's, whose cubic edges follow the

@@ -27,7 +27,7 @@ use super::assembly::{BlockSink, Triplets};
 use super::contact::{Contact, ContactSummary};
 use super::error::LiquidError;
 use super::ffr::{FfrBasis, WallConditions};
-use super::internal::{add_element_force, InternalCoefficients};
+use super::internal::{add_element_force, penalty_energy, InternalCoefficients};
 use super::internal_tangent::{element_tangent, TangentForm, TangentScratch};
 use super::mass::GlobalMass;
 use super::mesh::{BoxMesh, Mesh, NODE_DOFS};
@@ -35,12 +35,9 @@ use super::motion::TankMotion;
 use super::params::{LiquidParams, BARRIER_DET};
 use super::pressure::PressureSpace;
 use super::stabilization::QuadraticPenalty;
-use super::walls::{Dofs, FIXED};
+use super::walls::{Dofs, FIXED, WALL_TOLERANCE};
 use super::wrench::{generalized_wrench, LiquidWrench, Wrench};
 use crate::ancf::{ElementCoordinates, ElementQuadrature, COORDINATE_COUNT, SHAPE_COUNT};
-
-/// Reference positions within this of a wall plane are on the wall \[m\].
-const WALL_TOLERANCE: f64 = 1e-9;
 
 /// One pass over a set of force points: its coefficients and one quadrature per class.
 /// The quadratures never change after the build, and a curved mesh has one class an
@@ -84,7 +81,7 @@ pub struct LiquidBody {
     penalties: Option<QuadraticPenalty>,
     element_free: Vec<[usize; COORDINATE_COUNT]>,
     contact: Option<Contact>,
-    /// ANCF/FFR coordinates (a study, not a fidelity yet): the integrator's q are the basis's,
+    /// ANCF/FFR coordinates (fidelity ancf-ffr): the integrator's q are the basis's,
     /// and `dofs` leaves every ANCF coordinate free.
     ffr: Option<FfrBasis>,
     work: Work,
@@ -198,7 +195,11 @@ impl LiquidBody {
             b.set_mass(mass.scalar());
         }
         let passes = Self::passes(&mesh, &params)?;
-        let tank = contact.as_ref().map(|c| &c.law().tank);
+        // The node-rotation penalty's wall form is for walls held by contact; a
+        // contact without normal stiffness (a box's viscous layer on exact walls)
+        // leaves the walls to the fixed coordinates.
+        let tank =
+            contact.as_ref().filter(|c| c.law().params.stiffness > 0.0).map(|c| &c.law().tank);
         let penalties = QuadraticPenalty::new(&mesh, &passes[0].quadratures, &params, tank);
         let max_points = passes
             .iter()
@@ -634,6 +635,24 @@ impl LiquidBody {
         let mut t = Triplets::new(self.free_count());
         self.assemble(x, &mut t)?;
         Ok(t)
+    }
+
+    /// The energy stored in the liquid's deformation at global coordinates `e` \[J\]:
+    /// the incompressibility penalties', the stabilization penalties' and the contact
+    /// springs'.
+    pub(super) fn strain_energy(&self, e: &[f64]) -> f64 {
+        let mut el_e = ElementCoordinates::zeros();
+        let mut total = 0.0;
+        for el in 0..self.mesh.element_count() {
+            self.mesh.gather(el, e, &mut el_e);
+            for pass in &self.passes {
+                let quad = &pass.quadratures[self.mesh.class_of(el)];
+                total += penalty_energy(&pass.coefficients, quad, &el_e);
+            }
+            total += self.penalties.as_ref().map_or(0.0, |p| p.energy(el, &el_e));
+            total += self.contact.as_ref().map_or(0.0, |c| c.element_energy(el, &el_e));
+        }
+        total
     }
 
     /// Global coordinates and residual of the last evaluation (the scratch).

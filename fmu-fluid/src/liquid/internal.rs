@@ -188,18 +188,29 @@ fn lane_stress(viscosity: f64, l: &LaneMatrix3, pi: &Lanes) -> LaneMatrix3 {
     s
 }
 
-/// The penalty energy ½ k Σ (J − 1)² dV0 \[J\] of the element (for energy checks).
+/// The penalty energy of the element \[J\] (for energy checks): ½ k Σ (J − 1)² dV0
+/// pointwise (or the barrier's ½ k Σ min(J − J_b, 0)² dV0), ½ k ∫ (ΠJ − 1)² dV0 =
+/// Σ_m κ_m² / 2k projected ([`super::pressure`]); infinite if an element is inverted.
 pub fn penalty_energy(
-    bulk_penalty: f64,
+    c: &InternalCoefficients,
     quadrature: &ElementQuadrature,
     e: &ElementCoordinates,
 ) -> f64 {
+    if c.bulk_penalty == 0.0 {
+        return 0.0;
+    }
     let zero = ElementCoordinates::zeros();
+    let elastic = InternalCoefficients { volume_damping: 0.0, ..*c };
+    match ProjectedPenalty::new(&elastic, quadrature, e, &zero) {
+        Err(_) => return f64::INFINITY,
+        Ok(Some(p)) => return p.coefficients.norm_squared() / (2.0 * c.bulk_penalty),
+        Ok(None) => {}
+    }
     quadrature
         .points()
         .iter()
         .map(|p| match PointKinematics::new(e, &zero, &p.gradients) {
-            Ok(k) => 0.5 * bulk_penalty * (k.det - 1.0).powi(2) * p.weight,
+            Ok(k) => 0.5 * c.volumetric_stress(k.det).powi(2) / c.bulk_penalty * p.weight,
             Err(_) => f64::INFINITY,
         })
         .sum()

@@ -54,7 +54,7 @@ pub mod wrench;
 
 pub use assembly::{BlockSink, Triplets};
 pub use body::LiquidBody;
-pub use contact::{Contact, ContactLaw, ContactParams, ContactSummary};
+pub use contact::{stokes_layer_shear, Contact, ContactLaw, ContactParams, ContactSummary};
 pub use error::LiquidError;
 pub use ffr::{FfrBasis, WallConditions};
 pub use mass::{GlobalMass, ScalarSparse};
@@ -71,5 +71,5 @@ pub use system::LiquidSystem;
 pub use tank_mesh::{
     reference_quality, ReferenceQuality, Surface, TankFace, TankMesh, CHECK_ORDER,
 };
-pub use walls::{Dofs, Wall, FIXED};
+pub use walls::{Dofs, Wall, FIXED, WALL_TOLERANCE};
 pub use wrench::{LiquidWrench, Wrench};

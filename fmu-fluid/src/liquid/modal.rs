@@ -345,6 +345,25 @@ impl ModalLiquid {
         self.body.observe(&b.coordinates(eta), &b.rates(eta_dot))
     }
 
+    /// The reduced liquid's own potential energy at modal coordinates `eta` under a
+    /// tank motion without rotation rate (X and b held): the full liquid's at q_s, plus
+    /// ½ ηᵀ K_r η − Σ (b − b_s)_a t_a·η + Σ (X − X_s)_ab s_ab·η, whose gradient is the
+    /// residual's static part. The linear model conserves this, not the full liquid's
+    /// energy at q_s + Φ η.
+    pub fn potential_energy(&self, eta: &[f64]) -> f64 {
+        let loads = self.body.motion().frame_loads();
+        let o = &self.operators;
+        let eta_v = DVector::from_column_slice(eta);
+        let stiffness = &o.stiffness + combine(&o.inertia, &loads.transport);
+        let quadratic = 0.5 * eta_v.dot(&(&stiffness * &eta_v));
+        let transport = combine_vectors(&o.static_load, &(loads.transport - o.transport));
+        let mut linear = transport.dot(&eta_v);
+        for (a, t) in o.translation.iter().enumerate() {
+            linear -= t.dot(&eta_v) * (loads.specific_force[a] - o.specific_force[a]);
+        }
+        self.body.potential_energy(&self.basis.rest) + quadratic + linear
+    }
+
     /// The reduced D and K under the body's current tank motion.
     fn damping_and_stiffness(&mut self) -> (&DMatrix<f64>, &DMatrix<f64>) {
         let loads = self.body.motion().frame_loads();

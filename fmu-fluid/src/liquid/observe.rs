@@ -1,5 +1,6 @@
 //! What one can observe of the liquid at a state: volume and its error, the smallest
-//! det J, the centre of mass in the tank frame, the kinetic energy relative to the tank.
+//! det J, the centre of mass in the tank frame, the kinetic and potential energy
+//! relative to the tank.
 
 use nalgebra::Vector3;
 
@@ -72,6 +73,18 @@ impl LiquidBody {
             .map(|(i, m)| Vector3::from_column_slice(&e[3 * i..3 * i + 3]) * *m)
             .sum();
         first / self.mass().total()
+    }
+
+    /// The potential energy V = −m b·c + U \[J\] at free coordinates `q`: the load
+    /// m̂ ⊗ b of gravity and the tank's acceleration (b = Aᵀ(g − a), as a uniform field)
+    /// at the centre of mass c, and the strain energy U of the penalties and the contact
+    /// springs. With the tank at rest the other forces only dissipate, so T + V never
+    /// grows. A pass over the elements, as a residual costs: kept out of
+    /// [`LiquidBody::observe`], which every communication point calls.
+    pub fn potential_energy(&self, q: &[f64]) -> f64 {
+        let e = self.global_coordinates(q);
+        let load = self.motion().frame_loads().specific_force;
+        -self.mass().total() * load.dot(&self.centre_of_mass(&e)) + self.strain_energy(&e)
     }
 
     fn kinetic_energy(&self, e_dot: &[f64]) -> f64 {

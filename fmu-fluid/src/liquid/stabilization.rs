@@ -134,6 +134,14 @@ impl QuadraticPenalty {
         }
     }
 
+    /// The stored energy ½ dᵀ K_el d, d = e − e_o, of element `el` \[J\].
+    pub fn energy(&self, el: usize, e: &ElementCoordinates) -> f64 {
+        let m = &self.matrices[self.matrix_of[el]];
+        let d = e - self.reference[el];
+        let kd = |i: usize| (0..COORDINATE_COUNT).map(|j| m[(i, j)] * d[j]).sum::<f64>();
+        0.5 * (0..COORDINATE_COUNT).map(|i| d[i] * kd(i)).sum::<f64>()
+    }
+
     /// Adds `scale` K_el of element `el` to the element stiffness `k`, in place.
     pub fn add_stiffness(&self, el: usize, scale: f64, k: &mut Mat<f64>) {
         let m = &self.matrices[self.matrix_of[el]];

@@ -76,6 +76,15 @@ impl LiquidSystem {
         }
     }
 
+    /// The potential energy at coordinates `q` (the system's; for modes, the full
+    /// liquid's at q_s + Φ η), [`LiquidBody::potential_energy`].
+    pub fn potential_energy(&self, q: &[f64]) -> f64 {
+        match self {
+            LiquidSystem::Full(b) => b.potential_energy(q),
+            LiquidSystem::Modal(m) => m.potential_energy(q),
+        }
+    }
+
     fn system(&mut self) -> &mut dyn System {
         match self {
             LiquidSystem::Full(b) => b,

@@ -17,6 +17,9 @@
 use super::error::LiquidError;
 use super::mesh::{BoxMesh, Mesh, NODE_DOFS};
 
+/// Reference positions within this of a box's wall plane are on the wall \[m\].
+pub const WALL_TOLERANCE: f64 = 1e-9;
+
 /// A flat wall normal to axis `axis` (0 x, 1 y, 2 z) at `position` \[m\], tank frame.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Wall {

@@ -50,6 +50,16 @@ pub fn penetrations<D: DualNum<Primitive = f64> + Copy>(
     nearest_walls(shape, r).map(|w| w.filter(|w| w.depth.re() > 0.0))
 }
 
+/// The walls of `shape` within `distance` \[m\] of the point `r` or beyond them (δ >
+/// −distance): the penetrated ones, and those the wall's viscous layer reaches.
+pub fn walls_within<D: DualNum<Primitive = f64> + Copy>(
+    shape: &TankShape,
+    r: &Vec3<D>,
+    distance: f64,
+) -> WallContacts<D> {
+    nearest_walls(shape, r).map(|w| w.filter(|w| w.depth.re() > -distance))
+}
+
 /// A wall through a point: its outward unit normal n and the normal's gradient
 /// W = ∂n/∂r there (the shape operator: zero on a flat wall, (I − n nᵀ − x̂ x̂ᵀ)/R on a
 /// cylinder's shell).

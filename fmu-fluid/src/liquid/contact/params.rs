@@ -25,10 +25,24 @@ pub struct ContactParams {
     /// oscillation (≈ 230 rad/s) is damped within a few periods without sticking the
     /// liquid to the wall (the traction is clamped at zero, no adhesion).
     pub damping: f64,
-    /// Coulomb friction coefficient μ \[1\]. Default 0.5, the thesis's value (Sec. 3.3.1),
-    /// chosen there to approximate no-slip; 0 gives frictionless walls like the fixed
-    /// coordinates of [`crate::liquid::Dofs::walls`].
+    /// Coulomb friction coefficient μ \[1\]. Default 0: water slides along steel, and
+    /// what resists the slip is the viscous layer of [`ContactParams::wall_shear`].
+    /// 0.5 reproduces the thesis (Sec. 3.3.1: chosen there to approximate no-slip); it
+    /// holds a tilted surface at rest and stops sloshing in two swings (issue 19).
     pub friction: f64,
+    /// Shear coefficient c \[Pa·s/m\] of the wall's viscous boundary layer, the
+    /// traction −c v_t of a tangential slip v_t ([`super::stokes_layer_shear`] gives a
+    /// Stokes layer's). Default 0: the walls alone, frictionless; fluid.fmu sets the
+    /// Stokes layer's of the liquid and tank.
+    pub wall_shear: f64,
+    /// Band b \[m\] inside the wall over which the viscous layer's shear fades out
+    /// (module doc of [`super::ContactLaw`]). Default 1 mm: beyond the cubic faces'
+    /// misfit to the truck's wall at rest (0.16 mm at fill 0.8 on 6 × 4 × 2, 40 µm half
+    /// full) and well short of the free surface's nearest points (10 mm at fill 0.1,
+    /// 29 mm half full), so the wetted wall feels the whole shear and the free surface
+    /// none. The rail car's coarse 4 × 4 × 2 heads leave points up to 8.5 mm inside the
+    /// wall at rest; those feel no shear (and no pressure).
+    pub wall_band: f64,
     /// Slip velocity ε \[m/s\] of the smoothed Coulomb law μ F_n v_t / √(|v_t|² + ε²).
     ///
     /// Default 0.01 m/s. The thesis smooths with sin(π v_t / (2 v_s)) up to v_s without
@@ -61,7 +75,9 @@ impl Default for ContactParams {
         ContactParams {
             stiffness: 1e9,
             damping: 3e8,
-            friction: 0.5,
+            friction: 0.0,
+            wall_shear: 0.0,
+            wall_band: 1e-3,
             slip_velocity: 0.01,
             face_order: 4,
             reference_gaps: false,
@@ -77,6 +93,8 @@ impl ContactParams {
             (finite_nonneg(self.stiffness), "contact stiffness must be non-negative"),
             (finite_nonneg(self.damping), "contact damping must be non-negative"),
             (finite_nonneg(self.friction), "friction coefficient must be non-negative"),
+            (finite_nonneg(self.wall_shear), "wall shear must be non-negative"),
+            (self.wall_band.is_finite() && self.wall_band > 0.0, "wall band must be positive"),
             (
                 self.slip_velocity.is_finite() && self.slip_velocity > 0.0,
                 "slip_velocity must be positive",
@@ -88,4 +106,18 @@ impl ContactParams {
             None => Ok(()),
         }
     }
+}
+
+/// The shear coefficient c = ρ √(ν ω / 2) = √(ρ μ ω / 2) \[Pa·s/m\] of a Stokes layer
+/// of a liquid of `density` ρ \[kg/m³\] and dynamic `viscosity` μ \[Pa·s\] oscillating
+/// at `omega` \[rad/s\].
+///
+/// Under an outer slip U cos ωt the layer's wall shear is ρ √(νω) U cos(ωt + π/4)
+/// (Stokes's second problem; Landau & Lifshitz, *Fluid Mechanics* §24); its part in
+/// phase with the slip, ρ √(νω/2) U, does all the work, ½ ρ √(νω/2) U² per unit area
+/// on average. A linear shear c v_t with this c dissipates the same at ω. (The part in
+/// quadrature is a small added mass, ρ √(ν/2ω) per area: 0.35 mm of water at 4 rad/s,
+/// left out.) Water at 4 rad/s: c = 1.41 Pa·s/m.
+pub fn stokes_layer_shear(density: f64, viscosity: f64, omega: f64) -> f64 {
+    (0.5 * density * viscosity * omega).sqrt()
 }

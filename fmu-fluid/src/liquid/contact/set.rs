@@ -129,6 +129,14 @@ impl Contact {
         w
     }
 
+    /// The normal springs' stored energy of element `el`'s points at coordinates `e` \[J\].
+    pub fn element_energy(&self, el: usize, e: &ElementCoordinates) -> f64 {
+        self.element_points(el)
+            .iter()
+            .map(|p| p.weight * self.law.stored_energy(&interpolate(e, &p.values), p.gap))
+            .sum()
+    }
+
     /// Adds −∂Q_c/∂e to `stiffness` and −∂Q_c/∂ė to `damping` (element 96×96 blocks of
     /// the residual r = … − Q_c).
     pub fn add_element_tangent(

@@ -17,6 +17,17 @@
 
 use nalgebra::Vector2;
 
+/// φ_c / φ_s of well-filled sections (fill ≥ 0.65; [`Segment::new`]). Measured on the
+/// 4 × 2 section at fill 0.8 (first lateral mode against potential theory's 5.0104
+/// rad/s and 26.1 % of the mass): 0.5 (equal arcs) split, 0.71 (φ_c = 90°) 4.84 rad/s
+/// with 19.5 %, 0.8 5.021 with 22.8 %, 0.854 5.124 with 24.8 %, 0.9 5.219. At fill
+/// 0.65, 0.8 gives 4.309 rad/s (−1.2 %) with 99 % of the mass. The price is the
+/// longer bottom edges' volume error: at fill 0.7 −7.3e-4 of the liquid (truck 6 × 4 ×
+/// 2; −1.4e-4 with equal arcs), −1.35e-3 on the rail car. At 0.9 no share tried gave
+/// one mode on two layers and 0.8 quintupled the volume error (−1.8e-3), so the rule
+/// stops short of it. The 6 × 3 and 6 × 2 sections at fill 0.8 still split with it.
+pub(super) const CORNER_SHARE: f64 = 0.8;
+
 /// A point of the cross-section map and its derivatives with respect to the square's
 /// coordinates (u across, v up, both in \[0, 1\]).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -46,9 +57,21 @@ impl Segment {
     /// φ_c = φ_s · across / (across + 2 depth). Equal arcs keep the cubic edges equally
     /// accurate (each edge's error grows with its arc to the fourth power) and give
     /// square-ish corner elements at fill 0.5 (4 × 2: eight 22.5° edges, φ_c = 45°).
+    ///
+    /// Above half full the wall overhangs the liquid, and equal arcs put the side edges
+    /// across the wall's vertical tangent at 90°: bent side elements whose first
+    /// sloshing mode splits (4 × 2 at fill 0.8: 4.44 and 5.59 rad/s with 14 % and 7 % of
+    /// the lateral mass, against the potential theory's one mode at 5.01 rad/s with
+    /// 26 %). Lifting the patch's corners there, to φ_c = 0.8 φ_s over fills 0.65–0.8
+    /// (blended from and back to equal arcs over 0.5–0.65 and 0.8–0.9), gives one mode:
+    /// 4 × 2 at fill 0.65 within −1.2 %, at 0.8 within +0.2 % with 87 % of the theory's
+    /// mass ([`CORNER_SHARE`]).
     pub fn new(radius: f64, fill: f64, across: usize, depth: usize) -> Segment {
         let surface_angle = 2.0 * fill.sqrt().asin();
-        let share = across as f64 / (across + 2 * depth) as f64;
+        let equal_arcs = across as f64 / (across + 2 * depth) as f64;
+        // Up over 0.5–0.65, down over 0.8–0.9: see CORNER_SHARE for why not beyond.
+        let blend = ((fill - 0.5) / 0.15).min((0.9 - fill) / 0.1).clamp(0.0, 1.0);
+        let share = equal_arcs + (CORNER_SHARE - equal_arcs).max(0.0) * blend;
         Segment { radius, surface_angle, corner_angle: surface_angle * share }
     }
 
