@@ -318,7 +318,7 @@ impl AncfSetup {
     /// contact without normal stiffness or Coulomb friction.
     fn box_body(&self, block: &BoxMesh) -> Result<LiquidBody, crate::liquid::LiquidError> {
         let (mesh, walls) = (block.build()?, block.walls());
-        let layer = (self.contact.wall_shear > 0.0).then(|| ContactParams {
+        let layer = (self.contact.wall_shear > 0.0).then_some(ContactParams {
             stiffness: 0.0,
             damping: 0.0,
             friction: 0.0,

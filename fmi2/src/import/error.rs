@@ -26,8 +26,10 @@ pub enum ImportError {
     TooManyEntries { archive: PathBuf, entries: usize, limit: usize },
     #[error("{archive}: cannot read {entry}: {source}")]
     MissingEntry { archive: PathBuf, entry: &'static str, source: io::Error },
+    /// Boxed: the reader's error (which line, which field) is most of this enum's size
+    /// otherwise, and every import call returns the enum (clippy's result_large_err).
     #[error("{archive}: modelDescription.xml: {source}")]
-    Description { archive: PathBuf, source: ReadError },
+    Description { archive: PathBuf, source: Box<ReadError> },
     #[error(
         "{archive}: model {model:?} does not support Co-Simulation (no <CoSimulation> element)"
     )]

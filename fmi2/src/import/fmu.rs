@@ -204,8 +204,10 @@ fn read_description(archive: &Path, dir: &Path) -> Result<ModelDescription, Impo
     }
     let bytes = fs::read(dir.join(entry)).map_err(missing)?;
     // Lossy: a stray Latin-1 byte in a description text is no reason to refuse an FMU.
-    from_xml(&String::from_utf8_lossy(&bytes))
-        .map_err(|source| ImportError::Description { archive: archive.to_path_buf(), source })
+    from_xml(&String::from_utf8_lossy(&bytes)).map_err(|source| ImportError::Description {
+        archive: archive.to_path_buf(),
+        source: Box::new(source),
+    })
 }
 
 /// `file:///...` with the bytes a URI may not hold percent-encoded, and a trailing slash

@@ -439,7 +439,7 @@ impl Basis {
     fn axial_rule(&self, rule: &GaussLegendre) -> GaussLegendre {
         let points = match self.separated {
             None => return *rule,
-            Some(k) if k == 0.0 => 1,
+            Some(0.0) => 1,
             Some(_) => SEPARATED_AXIAL_POINTS,
         };
         GaussLegendre::new(points).expect("a valid point count")
@@ -453,7 +453,7 @@ impl Basis {
             .collect();
         // X(x) and X'(x): the exact factor on a prism, else the polynomial's.
         let axial = |i: usize| match self.separated {
-            Some(k) if k == 0.0 => (1.0, 0.0),
+            Some(0.0) => (1.0, 0.0),
             Some(k) => ((k * p.x).sin(), k * (k * p.x).cos()),
             None => (scaled[0].0[i], scaled[0].1[i] / self.half.x),
         };

@@ -60,7 +60,8 @@ impl Validity {
         self.airborne = airborne;
         let norm = state.q[s + 3..s + 7].iter().map(|x| x * x).sum::<f64>().sqrt();
         let drift = (norm - 1.0).abs();
-        if !(drift <= QUATERNION_LIMIT) {
+        // NaN (a lost state) fails too.
+        if drift.is_nan() || drift > QUATERNION_LIMIT {
             return Err(ModelError::Discard(format!(
                 "t = {t} s: the body's orientation quaternion has norm {norm}: the rotation is lost (more than {QUATERNION_LIMIT} from unit)"
             )));
