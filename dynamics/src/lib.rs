@@ -7,7 +7,8 @@
 //! and refactored only when the contraction rate degrades, its kept-matrix iterations
 //! optionally Anderson-accelerated, and step rejection with halving inside a
 //! communication step. Models implement
-//! [`System`]; two systems joined at a port are again one ([`Coupled`]).
+//! [`System`]; two systems joined at a port are again one ([`Coupled`]). The tank
+//! port's motion and wrench, shared by the models and the master, are in [`port`].
 
 mod alpha;
 mod anderson;
@@ -21,6 +22,7 @@ mod linear;
 pub mod multibody;
 mod newton;
 mod params;
+pub mod port;
 mod state;
 mod system;
 mod tangent;

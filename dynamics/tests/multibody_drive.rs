@@ -5,7 +5,7 @@
 mod common;
 
 use common::{params, start};
-use dynamics::multibody::{Body, Multibody, PathFn};
+use dynamics::multibody::{rotation, Body, Multibody, PathFn};
 use dynamics::{State, System};
 use nalgebra::{Vector3, Vector4};
 use std::sync::Arc;
@@ -115,7 +115,7 @@ fn dot_driver_turns_a_body_by_the_prescribed_angle() {
     for i in 1..=2000 {
         int.integrate_to(&mut mb, &mut s, i as f64 * h).unwrap();
         let m = mb.motion(b, &s.q, &s.v, &s.vdot);
-        let y = m.rotation() * Vector3::y();
+        let y = rotation(&m.q) * Vector3::y();
         let angle = (-y.x).atan2(y.y);
         angle_err = angle_err.max((angle - theta(s.t)).abs());
         // r = J θ̈ + C_θ λ = 0 with C_θ = −cos θ: λ = J θ̈ / cos θ.

@@ -6,8 +6,9 @@ mod common;
 
 use common::{params, start};
 use dynamics::multibody::{
-    from_axis_angle, rotation, Body, BodyId, BodyMotion, ForceElement, Multibody, Wrench, GROUND,
+    from_axis_angle, rotation, Body, BodyId, BodyMotion, ForceElement, Multibody, GROUND,
 };
+use dynamics::port::Wrench;
 use dynamics::{check_tangent, State, System};
 use nalgebra::{Vector3, Vector4};
 use std::sync::Arc;
@@ -21,7 +22,7 @@ fn free_body() -> Multibody {
 
 fn momentum(mb: &Multibody, s: &State) -> Vector3<f64> {
     let m = mb.motion(dynamics::multibody::BodyId(0), &s.q, &s.v, &s.vdot);
-    let a = rotation(&m.p);
+    let a = rotation(&m.q);
     // H = J_world ω = A J Aᵀ ω.
     a * mb.body(dynamics::multibody::BodyId(0)).inertia * a.transpose() * m.w
 }
@@ -64,7 +65,7 @@ impl ForceElement for Bushing {
         let f = -m[0].r * (300.0 * m[0].r.norm()) - m[0].v * 4.0
             + Vector3::new(0.0, 0.0, 9.0 * m[0].p[1]);
         let n = -m[0].w * 0.7 + m[0].r.cross(&Vector3::x()) * 20.0;
-        [(f, n), (Vector3::zeros(), Vector3::zeros())]
+        [Wrench { force: f, torque: n }, Wrench::default()]
     }
 }
 

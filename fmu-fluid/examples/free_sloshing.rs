@@ -154,6 +154,7 @@ fn main() -> Result<(), Box<dyn Error>> {
         tolerance: o.tolerance,
         reuse_jacobian: !o.fresh_matrix,
         modes: o.modes,
+        gravity: fluid::liquid::standard_gravity(),
     };
     let release = Release {
         setup,

@@ -36,7 +36,7 @@ use fluid::ancf_fidelity::{
 };
 use fluid::liquid::{ContactParams, LiquidParams, TankMotion};
 use fluid::tank::TankShape;
-use nalgebra::{Quaternion, UnitQuaternion, Vector3};
+use nalgebra::{Vector3, Vector4};
 
 /// The inputs the liquid sees, in the order of [`motion`], with the FMU's start values.
 const INPUTS: [(&str, f64); 13] = [
@@ -137,15 +137,15 @@ impl Table {
 }
 
 /// The tank motion of the inputs `u` (ordered as [`INPUTS`]) as fluid.fmu builds it
-/// (model.rs, `liquid_motion`: the quaternion normalized).
+/// (model.rs, `motion`; the liquid normalizes the quaternion).
 fn motion(u: &[f64]) -> TankMotion {
     let v = |i: usize| Vector3::new(u[i], u[i + 1], u[i + 2]);
     TankMotion {
-        orientation: UnitQuaternion::from_quaternion(Quaternion::new(u[0], u[1], u[2], u[3])),
-        angular_velocity: v(4),
-        acceleration: v(7),
-        angular_acceleration: v(10),
-        gravity: Vector3::from(GRAVITY),
+        q: Vector4::new(u[0], u[1], u[2], u[3]),
+        w: v(4),
+        a: v(7),
+        dw: v(10),
+        ..TankMotion::at_rest()
     }
 }
 
@@ -268,6 +268,7 @@ fn main() -> Result<(), Box<dyn Error>> {
         tolerance: o.tolerance,
         reuse_jacobian: o.reuse_jacobian,
         modes: o.modes,
+        gravity: Vector3::from(GRAVITY),
     };
     let clock = Instant::now();
     // fmi2ExitInitializationMode with the inputs at the start time.

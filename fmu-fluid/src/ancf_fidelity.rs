@@ -24,12 +24,13 @@ use dynamics::{
     Budget, Error, GeneralizedAlpha, LinearSolver, NewtonParams, Params, State, Stats, StepMatrix,
     System,
 };
-use nalgebra::DMatrix;
+use nalgebra::{DMatrix, Vector3};
 
 use crate::liquid::{
-    settle_ramped, settle_with_shifts, stokes_layer_shear, BoxMesh, Contact, ContactParams, Dofs,
-    FfrBasis, LiquidBody, LiquidParams, LiquidSystem, ModalBasis, Observation, PressureSpace,
-    SettleParams, TankMesh, TankMotion, WallConditions, Wrench, INITIAL_SHIFT, WALL_TOLERANCE,
+    frame_loads, settle_ramped, settle_with_shifts, stokes_layer_shear, BoxMesh, Contact,
+    ContactParams, Dofs, FfrBasis, LiquidBody, LiquidParams, LiquidSystem, ModalBasis, Observation,
+    PressureSpace, SettleParams, TankMesh, TankMotion, WallConditions, Wrench, INITIAL_SHIFT,
+    WALL_TOLERANCE,
 };
 use crate::tank::{SloshAxis, TankShape};
 use derivatives::{past_len, Balance, Past};
@@ -220,6 +221,8 @@ pub struct AncfSetup {
     pub reuse_jacobian: bool,
     /// Modes of the modal reduction ([`crate::liquid::ModalLiquid`]); 0: the full liquid.
     pub modes: usize,
+    /// Gravity g \[m/s²\], world frame.
+    pub gravity: Vector3<f64>,
 }
 
 impl AncfSetup {
@@ -290,6 +293,12 @@ impl AncfSetup {
     /// held FFR translations and tilts) with the wall's viscous layer as a shear-only
     /// contact, in a curved tank held by contact alone.
     fn body(&self) -> Result<LiquidBody, String> {
+        let mut body = self.body_of_shape()?;
+        body.set_gravity(self.gravity);
+        Ok(body)
+    }
+
+    fn body_of_shape(&self) -> Result<LiquidBody, String> {
         let fail = |e: crate::liquid::LiquidError| format!("ancf liquid: {e}");
         if let TankShape::Box { length, width, height } = self.shape {
             let block =
@@ -393,10 +402,8 @@ struct WindowKey {
 impl WindowKey {
     fn new(state: &State, motion: &TankMotion, h: f64) -> WindowKey {
         let m = motion;
-        let q = m.orientation.quaternion().coords;
-        let values = q.iter().chain(&m.acceleration).chain(&m.angular_velocity);
-        let motion =
-            values.chain(&m.angular_acceleration).chain(&m.gravity).map(|x| x.to_bits()).collect();
+        let values = m.q.iter().chain(&m.a).chain(&m.w).chain(&m.dw);
+        let motion = values.map(|x| x.to_bits()).collect();
         let state = state.to_vec().iter().map(|x| x.to_bits()).collect();
         WindowKey { state, motion, h: h.to_bits() }
     }
@@ -441,7 +448,7 @@ pub struct AncfOutputs {
 
 impl AncfLiquid {
     /// The liquid settled to static equilibrium under `motion` (the initial tank
-    /// motion): first hydrostatic under the motion's gravity at rest in the motion's
+    /// motion): first hydrostatic under the setup's gravity at rest in the motion's
     /// orientation, then by load steps
     /// to `motion` if it is not at rest. Time starts at `t0`.
     pub fn settled(setup: AncfSetup, motion: TankMotion, t0: f64) -> Result<AncfLiquid, String> {
@@ -449,16 +456,12 @@ impl AncfLiquid {
         let mut full = setup.body()?;
         // At rest in the tank's own orientation: the liquid settles under gravity as the
         // tank frame sees it (a tank placed tilted in the world settles tilted).
-        let rest = TankMotion {
-            gravity: motion.gravity,
-            orientation: motion.orientation,
-            ..TankMotion::default()
-        };
+        let rest = TankMotion { q: motion.q, ..TankMotion::at_rest() };
         full.set_motion(rest);
         let mut q = full.reference_coordinates();
         settle_with_shifts(&mut full, &mut q, setup.settle_shifts(), &SettleParams::default())
             .map_err(|e| format!("ancf: hydrostatic settle failed: {e}"))?;
-        if !at_rest(&motion, &rest) {
+        if !at_rest(&motion, &rest, &setup.gravity) {
             // The tolerance of the steady-acceleration test (1e-7 of the load): the
             // default 1e-10 is not reached on a tilted 4 × 1 × 2 surface (measured:
             // 1.1e-6 N after 200 iterations against 4.9e-7 N), while 1e-7 of the weight
@@ -690,9 +693,9 @@ impl AncfLiquid {
 /// Whether `motion` loads the liquid as `rest` does, to 1e-9 of gravity: a vehicle
 /// model's reference pose reports accelerations of 1e-13 m/s², which must not start
 /// the load-stepped settle (on coarse meshes it then stalls at its tolerance).
-fn at_rest(motion: &TankMotion, rest: &TankMotion) -> bool {
-    let (m, r) = (motion.frame_loads(), rest.frame_loads());
-    let g = rest.gravity.norm().max(1.0);
+fn at_rest(motion: &TankMotion, rest: &TankMotion, gravity: &Vector3<f64>) -> bool {
+    let (m, r) = (frame_loads(motion, gravity), frame_loads(rest, gravity));
+    let g = gravity.norm().max(1.0);
     // The transport term scales with the liquid's extent: take 10 m as a bound.
     let load = (m.specific_force - r.specific_force).norm() + 10.0 * m.transport.norm();
     load <= 1e-9 * g

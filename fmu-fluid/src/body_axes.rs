@@ -17,27 +17,29 @@
 //! axes. Both conventions go through the same world-frame motion below, which the
 //! liquid models take.
 
-use nalgebra::{RealField, Vector3};
+use dynamics::port::TankMotion;
+use nalgebra::{RealField, Vector3, Vector4};
 
-use crate::rigid::{rotation, TankMotion};
+use crate::rigid::rotation;
 
 /// The quaternion (w, x, y, z) of A = R_z(ψ) R_y(θ) R_x(φ) (tank to world).
-pub fn euler_quaternion<T: RealField + Copy>(roll: T, pitch: T, yaw: T) -> [T; 4] {
+pub fn euler_quaternion<T: RealField + Copy>(roll: T, pitch: T, yaw: T) -> Vector4<T> {
     let half = T::from_f64(0.5).expect("f64 converts");
     let (sr, cr) = (roll * half).sin_cos();
     let (sp, cp) = (pitch * half).sin_cos();
     let (sy, cy) = (yaw * half).sin_cos();
-    [
+    Vector4::new(
         cr * cp * cy + sr * sp * sy,
         sr * cp * cy - cr * sp * sy,
         cr * sp * cy + sr * cp * sy,
         cr * cp * sy - sr * sp * cy,
-    ]
+    )
 }
 
 /// The world-frame motion of a tank given in its own axes: the specific force `f`,
 /// angular velocity `omega` and acceleration `alpha` (tank axes), the Euler angles
-/// `euler` = (φ, θ, ψ), under gravity `g` (world): a = g + A f, ω = A ω_t, α = A α_t.
+/// `euler` = (φ, θ, ψ), under gravity `g` (world): a = g + A f, ω = A ω_t, α = A α_t
+/// (position and velocity are not given: zero).
 pub fn world_motion<T: RealField + Copy>(
     f: Vector3<T>,
     omega: Vector3<T>,
@@ -48,7 +50,7 @@ pub fn world_motion<T: RealField + Copy>(
     let q = euler_quaternion(euler[0], euler[1], euler[2]);
     let a = rotation(&q);
     let g = g.map(|x| T::from_f64(x).expect("f64 converts"));
-    TankMotion { q, w: a * omega, a: g + a * f, dw: a * alpha }
+    TankMotion { q, w: a * omega, a: g + a * f, dw: a * alpha, ..TankMotion::at_rest() }
 }
 
 #[cfg(test)]
@@ -78,6 +80,6 @@ mod tests {
             Vector3::zeros(),
             &g,
         );
-        assert!(m.a.norm() < 1e-15 && m.q == [1.0, 0.0, 0.0, 0.0], "{m:?}");
+        assert!(m.a.norm() < 1e-15 && m.q == Vector4::new(1.0, 0.0, 0.0, 0.0), "{m:?}");
     }
 }

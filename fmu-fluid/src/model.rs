@@ -7,12 +7,13 @@
 
 use std::sync::OnceLock;
 
+use dynamics::port::{TankMotion, TankPort, Wrench, WrenchPort};
 use dynamics::Budget;
 use fmi2::slave::{
     Derivative, InputDerivatives, Model, ModelError, ModelInfo, StateError, StateReader,
     StateWriter, Step, Values,
 };
-use nalgebra::{Quaternion, UnitQuaternion, Vector3};
+use nalgebra::Vector3;
 use num_dual::{Dual2_64, Dual64};
 
 use crate::ancf_fidelity::{
@@ -20,9 +21,9 @@ use crate::ancf_fidelity::{
     WrenchRates,
 };
 use crate::body_axes::world_motion;
-use crate::liquid::{self, ContactParams, LiquidParams};
+use crate::liquid::{ContactParams, LiquidParams};
 use crate::mesh_defaults::mesh_counts;
-use crate::rigid::{rotation, wrench, TankMotion, Wrench};
+use crate::rigid::{rotation, wrench};
 use crate::tank::{MassProperties, TankShape};
 use crate::variables::{
     self, AXES_BODY, AXES_WORLD, FIDELITY_ANCF, FIDELITY_ANCF_FFR, FIDELITY_RIGID, SHAPE_BOX,
@@ -63,21 +64,17 @@ struct Ports {
     fill: u32,
     density: u32,
     gravity: [u32; 3],
-    q: [u32; 4],
-    w: [u32; 3],
-    a: [u32; 3],
-    dw: [u32; 3],
+    /// The tank port (DESIGN.md's contract): the motion in, the wrench out.
+    tank: TankPort,
+    wrench: WrenchPort,
     /// The body-axes inputs: specific force, angular velocity and acceleration, Euler
     /// angles ([`crate::body_axes`]).
     body_f: [u32; 3],
     body_w: [u32; 3],
     body_dw: [u32; 3],
     body_euler: [u32; 3],
-    force: [u32; 3],
-    torque: [u32; 3],
     /// The wrench in tank axes.
-    body_force: [u32; 3],
-    body_torque: [u32; 3],
+    body_wrench: WrenchPort,
     com: [u32; 3],
     capacity: u32,
     volume: u32,
@@ -95,6 +92,7 @@ fn ports() -> &'static Ports {
     static PORTS: OnceLock<Ports> = OnceLock::new();
     PORTS.get_or_init(|| {
         let t = &variables::info().variables;
+        let real = |name: &str| t.find_real(name);
         let inertia = [(0, 0), (1, 1), (2, 2), (0, 1), (0, 2), (1, 2)]
             .map(|(r, c)| (r, c, t.real_vr(&format!("liquid.inertia[{},{}]", r + 1, c + 1))));
         Ports {
@@ -130,18 +128,13 @@ fn ports() -> &'static Ports {
             fill: t.real_vr("fill"),
             density: t.real_vr("density"),
             gravity: vector("gravity"),
-            q: vector("tank.q"),
-            w: vector("tank.w"),
-            a: vector("tank.a"),
-            dw: vector("tank.dw"),
+            tank: TankPort::resolve("tank", real).unwrap_or_else(|e| panic!("{e}")),
+            wrench: WrenchPort::resolve("wrench", real).unwrap_or_else(|e| panic!("{e}")),
             body_f: vector("body.f"),
             body_w: vector("body.w"),
             body_dw: vector("body.dw"),
             body_euler: vector("body.euler"),
-            force: vector("wrench.f"),
-            torque: vector("wrench.t"),
-            body_force: vector("body.wrench.f"),
-            body_torque: vector("body.wrench.t"),
+            body_wrench: WrenchPort::resolve("body.wrench", real).unwrap_or_else(|e| panic!("{e}")),
             com: vector("liquid.com"),
             capacity: t.real_vr("tank.capacity"),
             volume: t.real_vr("liquid.volume"),
@@ -244,6 +237,7 @@ fn ancf_setup(
         tolerance: r(p.solver_tolerance),
         reuse_jacobian,
         modes,
+        gravity: Vector3::from(p.gravity.map(r)),
     })
 }
 
@@ -296,23 +290,10 @@ impl Configuration {
         let p = ports();
         let v = |vrs: [u32; 3]| Vector3::from(vrs.map(&lift));
         match self.axes {
-            InputAxes::World => TankMotion { q: p.q.map(&lift), w: v(p.w), a: v(p.a), dw: v(p.dw) },
+            InputAxes::World => p.tank.read(&lift),
             InputAxes::Body => {
                 world_motion(v(p.body_f), v(p.body_w), v(p.body_dw), v(p.body_euler), &self.gravity)
             }
-        }
-    }
-
-    /// The continuum liquid's tank motion from the input values given by `at`.
-    fn liquid_motion(&self, at: impl Fn(u32) -> f64) -> liquid::TankMotion {
-        let m = self.motion(at);
-        let [w, x, y, z] = m.q;
-        liquid::TankMotion {
-            orientation: UnitQuaternion::from_quaternion(Quaternion::new(w, x, y, z)),
-            acceleration: m.a,
-            angular_velocity: m.w,
-            angular_acceleration: m.dw,
-            gravity: self.gravity,
         }
     }
 
@@ -347,7 +328,7 @@ fn check_quaternion(c: &Configuration, values: &Values) -> Result<(), ModelError
     if c.axes == InputAxes::Body {
         return Ok(());
     }
-    let n = ports().q.iter().map(|&vr| values.real[vr as usize].powi(2)).sum::<f64>().sqrt();
+    let n = ports().tank.q.iter().map(|&vr| values.real[vr as usize].powi(2)).sum::<f64>().sqrt();
     if (n - 1.0).abs() > 0.01 {
         return Err(ModelError::Invalid(format!(
             "tank.q has norm {n}: the orientation must be a unit quaternion (w, x, y, z)"
@@ -372,8 +353,7 @@ impl FluidModel {
         let c = self.config()?;
         let m = c.motion(lift);
         let world = wrench(&c.liquid, &c.gravity, &m);
-        let to_tank = rotation(&m.q).transpose();
-        let tank = Wrench { force: to_tank * world.force, torque: to_tank * world.torque };
+        let tank = world.rotated(&rotation(&m.q).transpose());
         Ok([world, tank])
     }
 
@@ -394,12 +374,8 @@ impl FluidModel {
     /// `wrench.*` from the world-frame wrench, `body.wrench.*` from the tank-axes one.
     fn write_wrenches(values: &mut Values, [world, tank]: &[Wrench<f64>; 2]) {
         let p = ports();
-        for i in 0..3 {
-            values.real[p.force[i] as usize] = world.force[i];
-            values.real[p.torque[i] as usize] = world.torque[i];
-            values.real[p.body_force[i] as usize] = tank.force[i];
-            values.real[p.body_torque[i] as usize] = tank.torque[i];
-        }
+        p.wrench.write(world, &mut values.real);
+        p.body_wrench.write(tank, &mut values.real);
     }
 
     /// The calculated parameters (the exact mass properties at the fill level).
@@ -424,8 +400,7 @@ impl FluidModel {
         let p = ports();
         let liquid = self.liquid()?;
         let o = liquid.outputs().map_err(ModelError::Invalid)?;
-        let as_wrench = |w: &liquid::Wrench| Wrench { force: w.force, torque: w.torque };
-        Self::write_wrenches(values, &[as_wrench(&o.wrench), as_wrench(&o.tank_wrench)]);
+        Self::write_wrenches(values, &[o.wrench, o.tank_wrench]);
         for i in 0..3 {
             values.real[p.com[i] as usize] = o.observation.centre_of_mass[i];
         }
@@ -474,16 +449,10 @@ impl FluidModel {
     ) -> f64 {
         let p = ports();
         let [world, tank] = w;
-        (0..3)
-            .find_map(|i| {
-                let hit = [
-                    (p.force[i], world.force[i]),
-                    (p.torque[i], world.torque[i]),
-                    (p.body_force[i], tank.force[i]),
-                    (p.body_torque[i], tank.torque[i]),
-                ];
-                hit.into_iter().find(|(v, _)| *v == vr).map(|(_, x)| pick(x))
-            })
+        p.wrench
+            .component(vr, world)
+            .or_else(|| p.body_wrench.component(vr, tank))
+            .map(pick)
             // Every other output (the centre of mass, the observables, the calculated
             // parameters) does not depend on the inputs.
             .unwrap_or(0.0)
@@ -517,8 +486,7 @@ impl FluidModel {
 }
 
 fn as_wrenches(r: &WrenchRates) -> [Wrench<f64>; 2] {
-    let w = |x: &liquid::Wrench| Wrench { force: x.force, torque: x.torque };
-    [w(&r.world), w(&r.tank)]
+    [r.world, r.tank]
 }
 
 impl Model for FluidModel {
@@ -546,7 +514,7 @@ impl Model for FluidModel {
         let c = self.config()?;
         check_quaternion(c, values)?;
         if let Some(setup) = c.ancf {
-            let motion = c.liquid_motion(|vr| values.real[vr as usize]);
+            let motion = c.motion(|vr| values.real[vr as usize]);
             self.ancf = Some(AncfLiquid::settled(setup, motion, 0.0).map_err(ModelError::Invalid)?);
             return self.write_ancf_outputs(values);
         }
@@ -563,7 +531,7 @@ impl Model for FluidModel {
     fn do_step(&mut self, values: &mut Values, step: &Step) -> Result<(), ModelError> {
         let at_end = |vr: u32| step.inputs.value_at(values, vr as usize, step.h);
         let mut end = values.clone();
-        for vr in ports().q {
+        for vr in ports().tank.q {
             end.real[vr as usize] = at_end(vr);
         }
         let c = self.config()?.clone();
@@ -572,7 +540,7 @@ impl Model for FluidModel {
             let budget = c.budget;
             let full = c.ancf.is_some_and(|setup| setup.modes == 0);
             let motion_at =
-                |tau: f64| c.liquid_motion(|vr| step.inputs.value_at(values, vr as usize, tau));
+                |tau: f64| c.motion(|vr| step.inputs.value_at(values, vr as usize, tau));
             let t_end = step.t + step.h;
             let advanced = self.liquid()?.advance_within(motion_at, step.t, t_end, Some(budget));
             advanced.map_err(|e| match e {

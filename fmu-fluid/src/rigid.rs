@@ -15,40 +15,25 @@
 //! The functions are generic over the scalar so that dual numbers give their exact
 //! derivatives (directional derivatives and output time derivatives of the FMU).
 
-use nalgebra::{Matrix3, Quaternion, RealField, UnitQuaternion, Vector3};
+use dynamics::port::{TankMotion, Wrench};
+use nalgebra::{Matrix3, Quaternion, RealField, UnitQuaternion, Vector3, Vector4};
 
 use crate::tank::MassProperties;
-
-/// The kinematic inputs that the wrench depends on (world frame).
-#[derive(Clone, Copy, Debug)]
-pub struct TankMotion<T: RealField + Copy> {
-    /// Orientation (w, x, y, z), tank axes to world; normalized before use.
-    pub q: [T; 4],
-    pub w: Vector3<T>,
-    pub a: Vector3<T>,
-    pub dw: Vector3<T>,
-}
-
-/// Force and torque that the liquid exerts on the tank (world frame, about the origin).
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Wrench<T: RealField + Copy> {
-    pub force: Vector3<T>,
-    pub torque: Vector3<T>,
-}
 
 fn lift<T: RealField + Copy>(v: &Vector3<f64>) -> Vector3<T> {
     v.map(|x| T::from_f64(x).expect("f64 converts"))
 }
 
 /// The rotation matrix of a quaternion, normalized (tank axes to world).
-pub fn rotation<T: RealField + Copy>(q: &[T; 4]) -> Matrix3<T> {
+pub fn rotation<T: RealField + Copy>(q: &Vector4<T>) -> Matrix3<T> {
     UnitQuaternion::from_quaternion(Quaternion::new(q[0], q[1], q[2], q[3]))
         .to_rotation_matrix()
         .into_inner()
 }
 
 /// The wrench of the frozen liquid with mass properties `liquid` (tank frame) on a tank
-/// moving with `motion`, under gravity `g` (world frame).
+/// moving with `motion`, under gravity `g` (world frame); the tank's position and
+/// velocity do not enter.
 pub fn wrench<T: RealField + Copy>(
     liquid: &MassProperties,
     g: &Vector3<f64>,
@@ -73,12 +58,7 @@ mod tests {
     const G: Vector3<f64> = Vector3::new(0.0, 0.0, -9.81);
 
     fn at_rest() -> TankMotion<f64> {
-        TankMotion {
-            q: [1.0, 0.0, 0.0, 0.0],
-            w: Vector3::zeros(),
-            a: Vector3::zeros(),
-            dw: Vector3::zeros(),
-        }
+        TankMotion::at_rest()
     }
 
     fn truck_half_full() -> MassProperties {
@@ -149,10 +129,11 @@ mod tests {
             (150.0, Vector3::new(0.4, -0.8, -0.7)),
         ];
         let motion = TankMotion {
-            q: [0.8, 0.2, -0.3, 0.4],
+            q: Vector4::new(0.8, 0.2, -0.3, 0.4),
             w: Vector3::new(0.3, -0.2, 0.9),
             a: Vector3::new(-4.0, 2.9, 0.7),
             dw: Vector3::new(-0.5, 1.1, 0.25),
+            ..at_rest()
         };
         let unit = {
             let n = motion.q.iter().map(|x| x * x).sum::<f64>().sqrt();
@@ -182,7 +163,7 @@ mod tests {
     #[test]
     fn quaternion_is_normalized_before_use() {
         let liquid = truck_half_full();
-        let q = [0.9, 0.1, 0.2, 0.3];
+        let q = Vector4::new(0.9, 0.1, 0.2, 0.3);
         let n = q.iter().map(|x| x * x).sum::<f64>().sqrt();
         let unit = q.map(|x| x / n);
         let wa = wrench(&liquid, &G, &TankMotion { q, ..at_rest() });

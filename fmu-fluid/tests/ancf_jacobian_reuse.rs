@@ -25,10 +25,10 @@ fn lateral_step(reuse_jacobian: bool) -> (Vec<f64>, dynamics::Stats) {
         tolerance: NEWTON_TOLERANCE,
         reuse_jacobian,
         modes: 0,
+        gravity: fluid::liquid::standard_gravity(),
     };
-    let mut liquid = AncfLiquid::settled(setup, TankMotion::default(), 0.0).expect("settled");
-    let pushed =
-        TankMotion { acceleration: Vector3::new(0.0, 0.3 * 9.81, 0.0), ..TankMotion::default() };
+    let mut liquid = AncfLiquid::settled(setup, TankMotion::at_rest(), 0.0).expect("settled");
+    let pushed = TankMotion { a: Vector3::new(0.0, 0.3 * 9.81, 0.0), ..TankMotion::at_rest() };
     let mut com = Vec::new();
     for k in 0..40 {
         let t = k as f64 * STEP;

@@ -5,6 +5,7 @@
 
 mod liquid_common;
 
+use dynamics::port::scalar_first;
 use dynamics::{Block, Point};
 use fluid::liquid::contact::geometry::max_penetration;
 use fluid::liquid::contact::surface::boundary_faces;
@@ -63,7 +64,7 @@ fn contact_only() -> LiquidParams {
 }
 
 fn weightless(body: &mut LiquidBody) {
-    body.set_motion(TankMotion { gravity: Vector3::zeros(), ..TankMotion::default() });
+    body.set_gravity(Vector3::zeros());
 }
 
 /// K and D errors of the contact tangent of `block` in `tank`, at the reference
@@ -368,11 +369,11 @@ fn whole_contact_body_tangent_matches_differences() {
     let block = BoxMesh::in_box_tank(1.0, 1.0, 1.0, 0.5, [2, 1, 1]);
     let mut body = contact_body(&block, BOX, LiquidParams::default());
     body.set_motion(TankMotion {
-        orientation: UnitQuaternion::from_euler_angles(0.2, -0.1, 0.7),
-        acceleration: Vector3::new(1.0, -2.0, 0.5),
-        angular_velocity: Vector3::new(0.3, -0.5, 0.8),
-        angular_acceleration: Vector3::new(-1.0, 0.4, 0.6),
-        ..TankMotion::default()
+        q: scalar_first(&UnitQuaternion::from_euler_angles(0.2, -0.1, 0.7)),
+        a: Vector3::new(1.0, -2.0, 0.5),
+        w: Vector3::new(0.3, -0.5, 0.8),
+        dw: Vector3::new(-1.0, 0.4, 0.6),
+        ..TankMotion::at_rest()
     });
     let mut q = body.reference_coordinates();
     press_in(&body, &mut q, 0.5);

@@ -117,7 +117,7 @@ fn truck_tank_nearly_empty_and_nearly_full_carry_the_weight() {
     }
 }
 
-/// Issue 3, steady acceleration: under a constant lateral 0.3 g the free surface turns
+/// Issue 3, steady a: under a constant lateral 0.3 g the free surface turns
 /// normal to g − a, so in the circular cross-section the liquid segment is the rest
 /// segment rotated about the axis by θ = atan 0.3: its centre of mass moves sideways
 /// by d_c sin θ (d_c its depth below the axis at rest), against the acceleration, and
@@ -143,7 +143,7 @@ fn tilt_under_lateral_0_3_g((mut body, mut q, _): (LiquidBody, Vec<f64>, usize))
     let zero = vec![0.0; q.len()];
     let rest = body.observe(&q, &zero).unwrap().centre_of_mass;
     let a = 0.3 * STANDARD_GRAVITY;
-    let target = TankMotion { acceleration: Vector3::new(0.0, a, 0.0), ..TankMotion::default() };
+    let target = TankMotion { a: Vector3::new(0.0, a, 0.0), ..TankMotion::at_rest() };
     let p = SettleParams { tolerance: 1e-7, max_iterations: 40, ..SettleParams::default() };
     let report = settle_ramped(&mut body, &mut q, &target, 30, &p).expect("settles under 0.3 g");
     let obs = body.observe(&q, &zero).unwrap();

@@ -8,7 +8,7 @@ use dynamics::{Block, Point};
 use fluid::ancf_fidelity::Coordinates;
 use fluid::liquid::{
     settle, Dofs, FfrBasis, LiquidBody, LiquidParams, PressureSpace, SettleParams, TankMesh,
-    TankMotion, WallConditions, STANDARD_GRAVITY,
+    WallConditions, STANDARD_GRAVITY,
 };
 use liquid_common::{
     at_rest, box_body, box_body_ffr, contact_body, fd_jacobian, hydrostatic, relative_error,
@@ -134,7 +134,7 @@ fn ffr_basis_holds_the_rigid_motions() {
     // Internal forces of a small rigid turn are second order in it (objectivity): the
     // residual (no gravity) falls by 4 when the turn halves.
     let mut body = LiquidBody::ffr(mesh.clone(), basis, LiquidParams::default(), None).unwrap();
-    body.set_motion(TankMotion { gravity: Vector3::zeros(), ..TankMotion::default() });
+    body.set_gravity(Vector3::zeros());
     let zero = vec![0.0; q.len()];
     let norm_at = |body: &mut LiquidBody, s: f64| {
         let qs: Vec<f64> = q.iter().map(|x| s * x).collect();

@@ -40,6 +40,7 @@ fn centre_of_mass_error_with(nx: usize, nz: usize, params: LiquidParams) -> (f64
         tolerance: NEWTON_TOLERANCE,
         reuse_jacobian: false,
         modes: 0,
+        gravity: fluid::liquid::standard_gravity(),
     };
     let mut liquid = AncfLiquid::settled(setup, theory.tank_motion(0.0), 0.0).expect("settled box");
     let x0 = liquid.outputs().unwrap().observation.centre_of_mass.x;

@@ -29,10 +29,7 @@ fn step_response(
     q: Vec<f64>,
     linear_solver: LinearSolver,
 ) -> (Vec<f64>, Stats) {
-    body.set_motion(TankMotion {
-        acceleration: Vector3::new(0.3 * 9.81, 0.0, 0.0),
-        ..TankMotion::default()
-    });
+    body.set_motion(TankMotion { a: Vector3::new(0.3 * 9.81, 0.0, 0.0), ..TankMotion::at_rest() });
     let params = Params { h: STEP, reuse_jacobian: false, linear_solver, ..Params::default() };
     let mut integrator = GeneralizedAlpha::new(&body, params).unwrap();
     let mut state = State::for_system(&body, 0.0, &q, &vec![0.0; q.len()]).unwrap();
@@ -105,8 +102,9 @@ fn solver_of(shape: TankShape, counts: [usize; 3], friction: f64) -> LinearSolve
         tolerance: NEWTON_TOLERANCE,
         reuse_jacobian: false,
         modes: 0,
+        gravity: fluid::liquid::standard_gravity(),
     };
-    let liquid = AncfLiquid::settled(setup, TankMotion::default(), 0.0).expect("settled");
+    let liquid = AncfLiquid::settled(setup, TankMotion::at_rest(), 0.0).expect("settled");
     liquid.integrator_params().linear_solver
 }
 

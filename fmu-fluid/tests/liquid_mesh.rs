@@ -5,8 +5,11 @@
 
 mod liquid_common;
 
+use dynamics::port::scalar_first;
 use dynamics::{Point, System};
-use fluid::liquid::{wrench::generalized_wrench, LiquidParams, TankMotion, Wrench};
+use fluid::liquid::{
+    standard_gravity, wrench::generalized_wrench, LiquidParams, TankMotion, Wrench,
+};
 use liquid_common::{box_body, Lcg};
 use nalgebra::{UnitQuaternion, Vector3};
 
@@ -66,7 +69,7 @@ fn walls_fix_the_normal_component_of_position_and_tangential_slopes() {
 fn internal_forces_have_no_resultant_and_no_moment() {
     let mut body =
         box_body(0.5, [2, 2, 1], LiquidParams { viscosity: 10.0, ..LiquidParams::default() });
-    body.set_motion(TankMotion { gravity: Vector3::zeros(), ..TankMotion::default() });
+    body.set_gravity(Vector3::zeros());
     let n = body.n_q();
     let mut rng = Lcg(11);
     let q: Vec<f64> =
@@ -97,23 +100,24 @@ fn tank_frame_response_is_frame_invariant() {
     let (v, a) = (rng.vector(n, 0.1), rng.vector(n, 0.5));
     let x = Point { q: &q, v: &v, vdot: &a, lambda: &[] };
     let level = TankMotion {
-        acceleration: Vector3::new(2.0, -1.0, 0.0),
-        angular_velocity: Vector3::new(0.1, 0.2, -0.3),
-        angular_acceleration: Vector3::new(0.5, 0.0, 0.2),
-        ..TankMotion::default()
+        a: Vector3::new(2.0, -1.0, 0.0),
+        w: Vector3::new(0.1, 0.2, -0.3),
+        dw: Vector3::new(0.5, 0.0, 0.2),
+        ..TankMotion::at_rest()
     };
     let rot = UnitQuaternion::from_euler_angles(0.4, -0.3, 2.0);
     // Everything of the rotated scene is the level scene seen from a rotated world.
     let turned = TankMotion {
-        orientation: rot,
-        acceleration: rot * level.acceleration,
-        angular_velocity: rot * level.angular_velocity,
-        angular_acceleration: rot * level.angular_acceleration,
-        gravity: rot * level.gravity,
+        q: scalar_first(&rot),
+        a: rot * level.a,
+        w: rot * level.w,
+        dw: rot * level.dw,
+        ..level
     };
     body.set_motion(level);
     let w0 = body.wrench(&x).unwrap();
     body.set_motion(turned);
+    body.set_gravity(rot * standard_gravity());
     let w1 = body.wrench(&x).unwrap();
     let diff = |a: Wrench, b: Wrench| (a.force - b.force).norm() + (a.torque - b.torque).norm();
     let rotated = Wrench { force: rot * w0.world.force, torque: rot * w0.world.torque };

@@ -148,10 +148,7 @@ fn shake(sys: &mut impl Shaken, q0: &[f64]) -> Vec<f64> {
         for s in 1..=4 {
             let tau = t - 0.02 + 0.005 * s as f64;
             let a = -AMPLITUDE * 64.0 * (8.0 * tau).sin();
-            sys.set_motion(TankMotion {
-                acceleration: Vector3::new(a, 0.0, 0.0),
-                ..TankMotion::default()
-            });
+            sys.set_motion(TankMotion { a: Vector3::new(a, 0.0, 0.0), ..TankMotion::at_rest() });
             integrator.integrate_to(sys, &mut state, tau).unwrap();
         }
         out.push(sys.centre_of_mass_x(&state));

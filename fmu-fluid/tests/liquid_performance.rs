@@ -31,10 +31,7 @@ fn seconds_per_call(calls: usize, mut f: impl FnMut()) -> f64 {
 #[ignore = "a measurement: run in release"]
 fn force_and_tangent_cost_on_48_elements() {
     let mut body = box_body(0.5, [6, 2, 4], LiquidParams::default());
-    body.set_motion(TankMotion {
-        angular_velocity: Vector3::new(0.0, 0.0, 0.3),
-        ..TankMotion::default()
-    });
+    body.set_motion(TankMotion { w: Vector3::new(0.0, 0.0, 0.3), ..TankMotion::at_rest() });
     assert_eq!((body.mesh().element_count(), body.mesh().coordinate_count()), (48, 1260));
     let n = body.n_q();
     let mut rng = Lcg(3);

@@ -12,6 +12,7 @@
 
 mod liquid_common;
 
+use dynamics::port::scalar_first;
 use dynamics::{Point, System};
 use fluid::liquid::wrench::{generalized_wrench, Wrench};
 use fluid::liquid::{LiquidBody, LiquidParams, TankMotion};
@@ -21,11 +22,11 @@ use nalgebra::{UnitQuaternion, Vector3};
 /// A tilted, turning, accelerating tank.
 fn violent_motion() -> TankMotion {
     TankMotion {
-        orientation: UnitQuaternion::from_euler_angles(0.1, -0.05, 0.3),
-        acceleration: Vector3::new(1.0, -2.9, 0.4),
-        angular_velocity: Vector3::new(0.2, 0.1, -0.3),
-        angular_acceleration: Vector3::new(-0.5, 0.3, 0.8),
-        ..TankMotion::default()
+        q: scalar_first(&UnitQuaternion::from_euler_angles(0.1, -0.05, 0.3)),
+        a: Vector3::new(1.0, -2.9, 0.4),
+        w: Vector3::new(0.2, 0.1, -0.3),
+        dw: Vector3::new(-0.5, 0.3, 0.8),
+        ..TankMotion::at_rest()
     }
 }
 
@@ -91,7 +92,7 @@ fn coupling_rows_are_the_derivatives_of_wrench_and_residual() {
     let motion = violent_motion();
     body.set_motion(motion);
     let rows = body.rigid_coupling(&q).unwrap();
-    let a = motion.orientation;
+    let a = motion.orientation();
     let h = 1e-2;
     let (mut worst_w, mut worst_r, mut scale) = (0.0f64, 0.0f64, 0.0f64);
     for k in (0..n).step_by(7) {
@@ -119,9 +120,9 @@ fn coupling_rows_are_the_derivatives_of_wrench_and_residual() {
             let mut m = motion;
             let d = Vector3::ith(axis % 3, sign * h);
             if axis < 3 {
-                m.acceleration += d;
+                m.a += d;
             } else {
-                m.angular_acceleration += d;
+                m.dw += d;
             }
             body.set_motion(m);
             body.residual(0.0, &x, &mut r[side]).unwrap();
@@ -140,9 +141,9 @@ fn coupling_rows_are_the_derivatives_of_wrench_and_residual() {
             let mut m = motion;
             let d = a * Vector3::ith(axis % 3, sign * h);
             if axis < 3 {
-                m.acceleration += d;
+                m.a += d;
             } else {
-                m.angular_acceleration += d;
+                m.dw += d;
             }
             body.set_motion(m);
             let t = body.inertial_wrench(&x).unwrap().tank;

@@ -66,7 +66,7 @@ fn tilted(mut body: LiquidBody, block: &BoxMesh, increments: usize) -> Tilted {
     let counts = block.counts;
     let (mut q, _) = hydrostatic(&mut body);
     let a = Vector3::new(RATIO * STANDARD_GRAVITY, 0.0, 0.0);
-    let target = TankMotion { acceleration: a, ..TankMotion::default() };
+    let target = TankMotion { a, ..TankMotion::at_rest() };
     let report = settle_ramped(
         &mut body,
         &mut q,
@@ -79,7 +79,7 @@ fn tilted(mut body: LiquidBody, block: &BoxMesh, increments: usize) -> Tilted {
     let wrench = body.wrench(&at_rest(&q, &zero)).unwrap();
     let obs = body.observe(&q, &zero).unwrap();
     let m = body.mass().total();
-    let g_minus_a = body.motion().gravity - a;
+    let g_minus_a = body.gravity() - a;
     let force_error = (wrench.world.force - g_minus_a * m).norm() / (m * g_minus_a.norm());
     let torque_error = (wrench.world.torque - obs.centre_of_mass.cross(&(g_minus_a * m))).norm()
         / (m * g_minus_a.norm() * 0.5);

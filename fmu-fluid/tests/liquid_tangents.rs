@@ -8,7 +8,9 @@
 mod liquid_common;
 
 use dynamics::{check_tangent, Block, State};
-use fluid::liquid::{LiquidBody, LiquidParams, PressureSpace, TankMotion, NODE_DOFS};
+use fluid::liquid::{
+    standard_gravity, LiquidBody, LiquidParams, PressureSpace, TankMotion, NODE_DOFS,
+};
 use liquid_common::{box_body, fd_jacobian, relative_error, tumbling, Lcg, Wrt};
 use nalgebra::Vector3;
 
@@ -32,14 +34,25 @@ struct Perturbed {
 
 /// No gravity, no motion: the residual is the internal force alone, so differences of
 /// the tiny viscous force are not drowned in the rounding of m g.
-fn weightless() -> TankMotion {
-    TankMotion { gravity: Vector3::zeros(), ..TankMotion::default() }
+fn weightless() -> (TankMotion, Vector3<f64>) {
+    (TankMotion::at_rest(), Vector3::zeros())
 }
 
-/// The 2×2×1 box under `motion` with coordinates perturbed by up to `scale` \[m\].
-fn perturbed_by(params: LiquidParams, motion: TankMotion, scale: f64) -> Perturbed {
+/// A tank at rest under standard gravity.
+fn resting() -> (TankMotion, Vector3<f64>) {
+    (TankMotion::at_rest(), standard_gravity())
+}
+
+/// The 2×2×1 box under `motion` and gravity with coordinates perturbed by up to
+/// `scale` \[m\].
+fn perturbed_by(
+    params: LiquidParams,
+    (motion, gravity): (TankMotion, Vector3<f64>),
+    scale: f64,
+) -> Perturbed {
     let mut body = box_body(0.5, [2, 2, 1], params);
     body.set_motion(motion);
+    body.set_gravity(gravity);
     let mut rng = Lcg(7);
     let n = body.dofs().free_count();
     let q: Vec<f64> =
@@ -48,8 +61,8 @@ fn perturbed_by(params: LiquidParams, motion: TankMotion, scale: f64) -> Perturb
     Perturbed { body, q, v, a }
 }
 
-fn perturbed(params: LiquidParams, motion: TankMotion) -> Perturbed {
-    perturbed_by(params, motion, 2e-3)
+fn perturbed(params: LiquidParams, frame: (TankMotion, Vector3<f64>)) -> Perturbed {
+    perturbed_by(params, frame, 2e-3)
 }
 
 /// Analytic block vs differences by the matching variable; returns the error.
@@ -67,7 +80,7 @@ fn block_error(p: &mut Perturbed, block: Block) -> f64 {
 
 #[test]
 fn penalty_position_stiffness_with_prestress_matches_differences() {
-    let mut p = perturbed(only(1e8, 0.0, 0.0), TankMotion::default());
+    let mut p = perturbed(only(1e8, 0.0, 0.0), resting());
     let err = block_error(&mut p, Block::Stiffness);
     eprintln!("penalty k: K error {err:.1e}");
     assert!(err < TOL, "{err:e}");
@@ -75,7 +88,7 @@ fn penalty_position_stiffness_with_prestress_matches_differences() {
 
 #[test]
 fn penalty_velocity_damping_and_stiffness_match_differences() {
-    let mut p = perturbed(only(0.0, 1e4, 0.0), TankMotion::default());
+    let mut p = perturbed(only(0.0, 1e4, 0.0), resting());
     let (d, k) = (block_error(&mut p, Block::Damping), block_error(&mut p, Block::Stiffness));
     eprintln!("penalty c: D error {d:.1e}, K error {k:.1e}");
     assert!(d < TOL && k < TOL, "{d:e} {k:e}");
@@ -142,7 +155,7 @@ fn viscous_damping_matches_and_neglected_stiffness_is_negligible() {
     p.a.copy_from_slice(&zero);
     let d = block_error(&mut p, Block::Damping);
     let viscous_k = fd_jacobian(&mut p.body, &p.q, &p.v, &zero, Wrt::Q, FD_STEP).amax();
-    let mut pen = perturbed(only(1e8, 0.0, 0.0), TankMotion::default());
+    let mut pen = perturbed(only(1e8, 0.0, 0.0), resting());
     let x = dynamics::Point { q: &pen.q, v: &pen.v, vdot: &pen.a, lambda: &[] };
     let penalty_k = pen.body.matrices(&x).unwrap().dense(Block::Stiffness).amax();
     let ratio = viscous_k / penalty_k;
@@ -152,7 +165,7 @@ fn viscous_damping_matches_and_neglected_stiffness_is_negligible() {
 
 #[test]
 fn inertial_loads_of_a_tumbling_tank_match_differences() {
-    let mut p = perturbed(only(0.0, 0.0, 0.0), tumbling());
+    let mut p = perturbed(only(0.0, 0.0, 0.0), (tumbling(), standard_gravity()));
     let errors = [Block::Mass, Block::Damping, Block::Stiffness].map(|b| block_error(&mut p, b));
     eprintln!("inertial: M, D, K errors {errors:?}");
     assert!(errors.iter().all(|e| *e < TOL), "{errors:?}");
@@ -163,7 +176,7 @@ fn inertial_loads_of_a_tumbling_tank_match_differences() {
 /// 20 µm only (J − 1 ~ 1e-4, forces ~100 N, noise ~1e-9 of the mass entries).
 #[test]
 fn whole_body_passes_dynamics_check_tangent() {
-    let mut p = perturbed_by(LiquidParams::default(), tumbling(), 2e-5);
+    let mut p = perturbed_by(LiquidParams::default(), (tumbling(), standard_gravity()), 2e-5);
     let mut state = State::for_system(&p.body, 0.0, &p.q, &p.v).unwrap();
     state.vdot.copy_from_slice(&p.a);
     let report = check_tangent(&mut p.body, &state, TOL).expect("tangent check");

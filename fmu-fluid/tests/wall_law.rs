@@ -42,6 +42,7 @@ fn setup(shape: TankShape, fill: f64, counts: [usize; 3], friction: f64) -> (Anc
         tolerance: NEWTON_TOLERANCE,
         reuse_jacobian: true,
         modes: 0,
+        gravity: fluid::liquid::standard_gravity(),
     };
     (setup, layer)
 }

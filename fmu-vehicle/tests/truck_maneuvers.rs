@@ -4,6 +4,7 @@
 //! predicts. Starts from the hand-calculated equilibrium with every wheel at free
 //! rolling; each maneuver begins 1 s in, so the start-up transient has died down.
 
+use dynamics::multibody::rotation;
 use dynamics::{GeneralizedAlpha, Params, State, System};
 use vehicle::truck::{Maneuver, SteeringGeometry, Truck, TruckParams, STANDARD_GRAVITY};
 
@@ -51,7 +52,7 @@ fn run(maneuver: Maneuver, duration: f64) -> Run {
         out.lateral.push(std::array::from_fn(|k| tires[k].map_or(0.0, |o| o.brush.fy)));
         let m = out.truck.mb.motion(out.truck.sprung, &s.q, &s.v, &s.vdot);
         // Lateral acceleration in the sprung mass's frame.
-        out.lateral_acceleration.push((m.rotation().transpose() * m.a).y);
+        out.lateral_acceleration.push((rotation(&m.q).transpose() * m.a).y);
     }
     out.state = s;
     out

@@ -7,6 +7,7 @@
 use super::body::quat;
 use super::model::{BodyId, Multibody};
 use super::quat::e_mat;
+use crate::port::Wrench;
 use crate::system::Block;
 use crate::tangent::Tangent;
 use nalgebra::{Vector3, Vector4};
@@ -25,14 +26,12 @@ pub struct BodyMotion {
     pub w: Vector3<f64>,
 }
 
-/// World force f [N] at the centre of mass and world torque n [N·m] about it.
-pub type Wrench = (Vector3<f64>, Vector3<f64>);
-
 /// A state-dependent force on one or two bodies.
 pub trait ForceElement: Send {
     /// The bodies it acts on; the second may be [`super::GROUND`] (then it gets nothing).
     fn bodies(&self) -> [BodyId; 2];
-    /// The wrench on each body at time t [s]. Must be smooth in the motion for the
+    /// The wrench on each body at time t [s]: world force f [N] at the centre of mass
+    /// and world torque n [N·m] about it. Must be smooth in the motion for the
     /// Newton iteration (smooth a friction law's sign, as the brush tire does).
     fn wrench(&mut self, t: f64, motion: &[BodyMotion; 2]) -> [Wrench; 2];
 }
@@ -68,9 +67,9 @@ impl Multibody {
         let m = slots.map(|b| Self::motion_of(q, v, b));
         let w = self.forces[k].wrench(t, &m);
         for s in 0..2 {
-            let qp = e_mat(&m[s].p).transpose() * w[s].1 * 2.0;
+            let qp = e_mat(&m[s].p).transpose() * w[s].torque * 2.0;
             for i in 0..3 {
-                out[7 * s + i] = w[s].0[i];
+                out[7 * s + i] = w[s].force[i];
             }
             for i in 0..4 {
                 out[7 * s + 3 + i] = qp[i];

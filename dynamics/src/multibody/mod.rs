@@ -40,7 +40,7 @@ mod spring;
 
 pub use body::Body;
 pub use element::{PathFn, TimeFn};
-pub use force::{BodyMotion, ForceElement, Wrench};
+pub use force::{BodyMotion, ForceElement};
 pub use model::{BodyId, Multibody, GROUND};
-pub use motion::{quat_mul, Motion};
+pub use motion::quat_mul;
 pub use quat::{e_mat, from_axis_angle, g_mat, rotation};

@@ -7,43 +7,21 @@
 use super::body::quat;
 use super::model::{BodyId, Multibody};
 use super::quat::{e_mat, rotation};
-use nalgebra::{Matrix3, Vector3, Vector4};
-
-/// Pose, velocity and acceleration of a body frame (or a point frame on it), world.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Motion {
-    /// Position [m].
-    pub r: Vector3<f64>,
-    /// Orientation, unit Euler parameters (w, x, y, z), body → world.
-    pub p: Vector4<f64>,
-    /// Velocity [m/s].
-    pub v: Vector3<f64>,
-    /// Angular velocity ω [rad/s].
-    pub w: Vector3<f64>,
-    /// Acceleration [m/s²].
-    pub a: Vector3<f64>,
-    /// Angular acceleration α [rad/s²].
-    pub dw: Vector3<f64>,
-}
-
-impl Motion {
-    /// Rotation matrix A (body → world).
-    pub fn rotation(&self) -> Matrix3<f64> {
-        rotation(&self.p)
-    }
-}
+use crate::port::TankMotion;
+use nalgebra::{Vector3, Vector4};
 
 impl Multibody {
     /// Motion of the centre of mass frame of `body` at coordinates q, velocities v
-    /// and accelerations vdot (the integrator's `State` fields). p is reported
-    /// normalized (it is unit to the constraint tolerance anyway).
-    pub fn motion(&self, body: BodyId, q: &[f64], v: &[f64], vdot: &[f64]) -> Motion {
+    /// and accelerations vdot (the integrator's `State` fields), in the port's type
+    /// (the tank port is a body frame's motion). The Euler parameters are reported
+    /// normalized (they are unit to the constraint tolerance anyway).
+    pub fn motion(&self, body: BodyId, q: &[f64], v: &[f64], vdot: &[f64]) -> TankMotion {
         let o = 7 * body.0;
         let (q, v, a) = (&q[o..o + 7], &v[o..o + 7], &vdot[o..o + 7]);
         let e = e_mat(&quat(q));
-        Motion {
+        TankMotion {
             r: Vector3::new(q[0], q[1], q[2]),
-            p: quat(q).normalize(),
+            q: quat(q).normalize(),
             v: Vector3::new(v[0], v[1], v[2]),
             w: e * quat(v) * 2.0,
             a: Vector3::new(a[0], a[1], a[2]),
@@ -62,13 +40,12 @@ impl Multibody {
         q: &[f64],
         v: &[f64],
         vdot: &[f64],
-    ) -> Motion {
+    ) -> TankMotion {
         let m = self.motion(body, q, v, vdot);
-        let d = m.rotation() * s;
-        let p = quat_mul(&m.p, p_rel);
-        Motion {
+        let d = rotation(&m.q) * s;
+        TankMotion {
             r: m.r + d,
-            p,
+            q: quat_mul(&m.q, p_rel),
             v: m.v + m.w.cross(&d),
             w: m.w,
             a: m.a + m.dw.cross(&d) + m.w.cross(&m.w.cross(&d)),

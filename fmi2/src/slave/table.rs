@@ -166,9 +166,14 @@ impl VariableTable {
     /// The value reference of a Real variable; panics on an unknown name (a programming
     /// error in the model crate, caught by its tests).
     pub fn real_vr(&self, name: &str) -> u32 {
+        self.find_real(name).unwrap_or_else(|e| panic!("{e}"))
+    }
+
+    /// The value reference of a Real variable, or an error naming the missing one.
+    pub fn find_real(&self, name: &str) -> Result<u32, String> {
         match self.by_name(name) {
-            Some(e) if e.var.base() == BaseType::Real => e.vr,
-            _ => panic!("no Real variable '{name}' in the table"),
+            Some(e) if e.var.base() == BaseType::Real => Ok(e.vr),
+            _ => Err(format!("no Real variable '{name}' in the table")),
         }
     }
 

@@ -74,8 +74,8 @@ impl Release {
             SloshAxis::Longitudinal => Vector3::x(),
             SloshAxis::Lateral => Vector3::y(),
         };
-        let held = TankMotion { acceleration: axis * self.acceleration, ..TankMotion::default() };
-        let rest = TankMotion::default();
+        let held = TankMotion { a: axis * self.acceleration, ..TankMotion::at_rest() };
+        let rest = TankMotion::at_rest();
         let rest_energy = AncfLiquid::settled(self.setup, rest, 0.0)?.energy()?;
         let start = if self.from_rest { rest } else { held };
         let mut liquid = AncfLiquid::settled(self.setup, start, 0.0)?;

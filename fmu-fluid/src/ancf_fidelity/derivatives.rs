@@ -32,7 +32,7 @@
 //! are the settled state, one and two nominal steps back.
 
 use dynamics::{GeneralizedAlpha, State};
-use nalgebra::{Matrix3, RealField, UnitQuaternion, Vector3};
+use nalgebra::{Matrix3, RealField, Vector3};
 use num_dual::Dual64;
 
 use super::AncfLiquid;
@@ -97,7 +97,7 @@ pub struct FrameInputs<T> {
 impl<T: RealField + Copy> FrameInputs<T> {
     /// The loads of a world-frame tank motion under gravity `g`: A = A(q) normalized,
     /// b = Aᵀ (g − a), ω_t = Aᵀ ω, α_t = Aᵀ α.
-    pub fn of(m: &crate::rigid::TankMotion<T>, g: &Vector3<f64>) -> FrameInputs<T> {
+    pub fn of(m: &TankMotion<T>, g: &Vector3<f64>) -> FrameInputs<T> {
         let rotation = crate::rigid::rotation(&m.q);
         let to_tank = rotation.transpose();
         let g = g.map(|x| T::from_f64(x).expect("f64 converts"));
@@ -122,16 +122,12 @@ impl FrameInputs<Dual64> {
 }
 
 impl FrameInputs<f64> {
-    /// A tank motion with these loads, in the tank's own axes (identity orientation,
-    /// gravity b, no acceleration): what the liquid's residual sees of `self`.
-    fn as_tank_motion(&self) -> TankMotion {
-        TankMotion {
-            orientation: UnitQuaternion::identity(),
-            acceleration: Vector3::zeros(),
-            angular_velocity: self.omega,
-            angular_acceleration: self.alpha,
-            gravity: self.specific_force,
-        }
+    /// A tank motion and gravity with these loads, in the tank's own axes (identity
+    /// orientation, gravity b, no acceleration): what the liquid's residual sees of
+    /// `self`.
+    fn as_tank_motion(&self) -> (TankMotion, Vector3<f64>) {
+        let motion = TankMotion { w: self.omega, dw: self.alpha, ..TankMotion::at_rest() };
+        (motion, self.specific_force)
     }
 
     /// The loads `self + s · d` (the rotation is not moved).
@@ -156,19 +152,13 @@ pub struct WrenchRates {
     pub tank: Wrench,
 }
 
-fn rotate(a: &Matrix3<f64>, w: &Wrench) -> Wrench {
-    Wrench { force: a * w.force, torque: a * w.torque }
-}
-
-fn scaled(w: &Wrench, s: f64) -> Wrench {
-    Wrench { force: w.force * s, torque: w.torque * s }
-}
-
 impl AncfLiquid {
     /// The tank-frame wrench at the coordinates and velocities of `at` under the loads
     /// `frame`, with the accelerations that balance them there.
     fn balanced(&mut self, at: &mut State, frame: &FrameInputs<f64>) -> Result<Wrench, String> {
-        self.body.set_motion(frame.as_tank_motion());
+        let (motion, gravity) = frame.as_tank_motion();
+        self.body.set_motion(motion);
+        self.body.set_gravity(gravity);
         let fail = |e: dynamics::Error| format!("ancf derivatives: {e}");
         let mut slot = self.balance.lock().unwrap_or_else(|e| e.into_inner());
         let fresh = slot.is_none();
@@ -181,11 +171,12 @@ impl AncfLiquid {
         self.body.wrench(&at.point()).map(|w| w.tank).map_err(|e| format!("ancf wrench: {e}"))
     }
 
-    /// Runs `f` and puts the body's tank motion back as it was.
+    /// Runs `f` and puts the body's tank motion and gravity back as they were.
     fn keeping_motion<R>(&mut self, f: impl FnOnce(&mut AncfLiquid) -> R) -> R {
-        let motion = *self.body.body().motion();
+        let (motion, gravity) = (*self.body.body().motion(), self.body.body().gravity());
         let r = f(self);
         self.body.set_motion(motion);
+        self.body.set_gravity(gravity);
         r
     }
 
@@ -205,14 +196,12 @@ impl AncfLiquid {
                 let s = 1.0 / size;
                 let plus = liquid.balanced(&mut at, &value.along(&tangent, s))?;
                 let minus = liquid.balanced(&mut at, &value.along(&tangent, -s))?;
-                scaled(
-                    &Wrench { force: plus.force - minus.force, torque: plus.torque - minus.torque },
-                    0.5 / s,
-                )
+                Wrench { force: plus.force - minus.force, torque: plus.torque - minus.torque }
+                    .scaled(0.5 / s)
             } else {
                 Wrench::default()
             };
-            let world = rotate(&tangent.rotation, &w0) + rotate(&value.rotation, &tank);
+            let world = w0.rotated(&tangent.rotation) + tank.rotated(&value.rotation);
             Ok(WrenchRates { world, tank })
         })
     }
@@ -238,14 +227,14 @@ impl AncfLiquid {
                 let tau = p.map_or(0.0, |p| p.t - now);
                 let frame = frame_at(tau);
                 let tank = liquid.balanced(&mut at, &frame)?;
-                w.push(WrenchRates { world: rotate(&frame.rotation, &tank), tank });
+                w.push(WrenchRates { world: tank.rotated(&frame.rotation), tank });
                 taus.push(tau);
             }
             let weights = parabola_weights(taus[1], taus[2]);
             let combine = |k: usize, pick: fn(&WrenchRates) -> &Wrench| {
                 w.iter()
                     .zip(&weights[k])
-                    .fold(Wrench::default(), |acc, (x, &c)| acc + scaled(pick(x), c))
+                    .fold(Wrench::default(), |acc, (x, &c)| acc + pick(x).scaled(c))
             };
             let rates = |k: usize| WrenchRates {
                 world: combine(k, |x| &x.world),

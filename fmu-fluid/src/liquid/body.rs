@@ -31,12 +31,13 @@ use super::internal::{add_element_force, penalty_energy, InternalCoefficients};
 use super::internal_tangent::{element_tangent, TangentForm, TangentScratch};
 use super::mass::GlobalMass;
 use super::mesh::{BoxMesh, Mesh, NODE_DOFS};
-use super::motion::TankMotion;
+use super::motion::{frame_loads, standard_gravity, to_world, FrameLoads};
 use super::params::{LiquidParams, BARRIER_DET};
 use super::pressure::PressureSpace;
 use super::stabilization::QuadraticPenalty;
 use super::walls::{Dofs, FIXED, WALL_TOLERANCE};
 use super::wrench::{generalized_wrench, LiquidWrench, Wrench};
+use super::TankMotion;
 use crate::ancf::{ElementCoordinates, ElementQuadrature, COORDINATE_COUNT, SHAPE_COUNT};
 
 /// One pass over a set of force points: its coefficients and one quadrature per class.
@@ -75,6 +76,8 @@ pub struct LiquidBody {
     dofs: Dofs,
     params: LiquidParams,
     motion: TankMotion,
+    /// Gravity g \[m/s²\], world frame.
+    gravity: Vector3<f64>,
     mass: GlobalMass,
     passes: Vec<Pass>,
     /// The irrotationality, node-rotation and hourglass penalties.
@@ -229,7 +232,8 @@ impl LiquidBody {
             mesh,
             dofs,
             params,
-            motion: TankMotion::default(),
+            motion: TankMotion::at_rest(),
+            gravity: standard_gravity(),
             mass,
             passes,
             penalties,
@@ -360,6 +364,21 @@ impl LiquidBody {
         self.motion = motion;
     }
 
+    /// Gravity g \[m/s²\], world frame (until set: (0, 0, −9.81)).
+    pub fn gravity(&self) -> Vector3<f64> {
+        self.gravity
+    }
+
+    /// Sets gravity g \[m/s²\], world frame.
+    pub fn set_gravity(&mut self, gravity: Vector3<f64>) {
+        self.gravity = gravity;
+    }
+
+    /// The inertial loads of the tank's motion under gravity ([`frame_loads`]).
+    pub fn frame_loads(&self) -> FrameLoads {
+        frame_loads(&self.motion, &self.gravity)
+    }
+
     /// The free coordinates of the stress-free reference configuration.
     pub fn reference_coordinates(&self) -> Vec<f64> {
         let mut q = vec![0.0; self.free_count()];
@@ -418,7 +437,7 @@ impl LiquidBody {
 
     /// r = M_s ⊗ (ë + 2ω̃ė + (α̃+ω̃ω̃)e) − m̂ ⊗ b, in one sparse pass.
     pub(super) fn inertial_residual(&mut self) {
-        let loads = self.motion.frame_loads();
+        let loads = self.frame_loads();
         let w = &mut self.work;
         for i in 0..w.z.len() / 3 {
             let at = |v: &[f64]| Vector3::from_column_slice(&v[3 * i..3 * i + 3]);
@@ -501,7 +520,7 @@ impl LiquidBody {
 
     /// M_s ⊗ I3, M_s ⊗ 2ω̃ and M_s ⊗ (α̃ + ω̃ω̃) on the free coordinates.
     fn assemble_inertia(&self, sink: &mut impl BlockSink) {
-        let loads = self.motion.frame_loads();
+        let loads = self.frame_loads();
         if let Some(b) = &self.ffr {
             let blocks = [Block::Mass, Block::Damping, Block::Stiffness];
             let xs = [nalgebra::Matrix3::identity(), loads.coriolis, loads.transport];
@@ -537,7 +556,7 @@ impl LiquidBody {
 
     /// X = w_M I + w_D 2ω̃ + w_K (α̃ + ω̃ω̃): the inertia's weighted M, D, K are M_s ⊗ X.
     fn inertia_block(&self, [wm, wd, wk]: [f64; 3]) -> Matrix3<f64> {
-        let loads = self.motion.frame_loads();
+        let loads = self.frame_loads();
         Matrix3::identity() * wm + loads.coriolis * wd + loads.transport * wk
     }
 
@@ -679,11 +698,7 @@ impl LiquidBody {
             walls + self.work.contact_wrench
         };
         let tank = -on_liquid;
-        let world = super::wrench::Wrench {
-            force: self.motion.to_world(&tank.force),
-            torque: self.motion.to_world(&tank.torque),
-        };
-        Ok(LiquidWrench { tank, world })
+        Ok(LiquidWrench { tank, world: to_world(&self.motion, &tank) })
     }
 }
 

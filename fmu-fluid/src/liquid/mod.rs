@@ -6,7 +6,8 @@
 //! - [`GlobalMass`]: the constant M = M_s ⊗ I3 and m̂.
 //! - [`internal`]: viscous stress and incompressibility penalty of an element, and
 //!   [`internal_tangent`] their analytic tangent.
-//! - [`TankMotion`]: the tank's motion and the exact inertial loads it causes.
+//! - [`frame_loads`]: the exact inertial loads the tank's motion ([`TankMotion`], the
+//!   port's) causes.
 //! - [`Dofs`], [`Wall`]: frictionless flat walls as fixed coordinates.
 //! - [`FfrBasis`]: the ANCF/FFR coordinates (nodal displacements and infinitesimal
 //!   rotations, thesis Ch. 4), a constant map into the ANCF ones (fidelity ancf-ffr).
@@ -55,12 +56,13 @@ pub mod wrench;
 pub use assembly::{BlockSink, Triplets};
 pub use body::LiquidBody;
 pub use contact::{stokes_layer_shear, Contact, ContactLaw, ContactParams, ContactSummary};
+pub use dynamics::port::TankMotion;
 pub use error::LiquidError;
 pub use ffr::{FfrBasis, WallConditions};
 pub use mass::{GlobalMass, ScalarSparse};
 pub use mesh::{BoxMesh, Mesh, NODE_DOFS};
 pub use modal::{ModalBasis, ModalLiquid};
-pub use motion::{FrameLoads, TankMotion, STANDARD_GRAVITY};
+pub use motion::{frame_loads, standard_gravity, to_world, FrameLoads, STANDARD_GRAVITY};
 pub use observe::Observation;
 pub use params::{LiquidParams, BARRIER_DET};
 pub use pressure::PressureSpace;

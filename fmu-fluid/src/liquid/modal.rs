@@ -212,7 +212,7 @@ impl Operators {
             })
             .collect();
         let mass = combine(&inertia, &Matrix3::identity());
-        let loads = body.motion().frame_loads();
+        let loads = body.frame_loads();
         Ok(Operators {
             mass,
             stiffness: k_int,
@@ -351,7 +351,7 @@ impl ModalLiquid {
     /// residual's static part. The linear model conserves this, not the full liquid's
     /// energy at q_s + Φ η.
     pub fn potential_energy(&self, eta: &[f64]) -> f64 {
-        let loads = self.body.motion().frame_loads();
+        let loads = self.body.frame_loads();
         let o = &self.operators;
         let eta_v = DVector::from_column_slice(eta);
         let stiffness = &o.stiffness + combine(&o.inertia, &loads.transport);
@@ -366,7 +366,7 @@ impl ModalLiquid {
 
     /// The reduced D and K under the body's current tank motion.
     fn damping_and_stiffness(&mut self) -> (&DMatrix<f64>, &DMatrix<f64>) {
-        let loads = self.body.motion().frame_loads();
+        let loads = self.body.frame_loads();
         let fresh = matches!(&self.reduced,
             Some(r) if r.coriolis == loads.coriolis && r.transport == loads.transport);
         if !fresh {
@@ -390,7 +390,7 @@ impl System for ModalLiquid {
 
     fn residual(&mut self, _t: f64, x: &Point, r: &mut [f64]) -> Result<(), ModelError> {
         self.check(x)?;
-        let loads = self.body.motion().frame_loads();
+        let loads = self.body.frame_loads();
         let vec = |s: &[f64]| DVector::from_column_slice(s);
         let (damping, stiffness) = self.damping_and_stiffness();
         let mut out = damping * vec(x.v) + stiffness * vec(x.q);

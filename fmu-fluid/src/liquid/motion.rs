@@ -12,40 +12,19 @@
 //!
 //! so the liquid feels the specific force b = g − a (gravity minus the tank's
 //! acceleration), Coriolis, Euler and centrifugal loads. The tank's position and
-//! velocity never enter (Galilean invariance).
+//! velocity never enter (Galilean invariance). The motion is the port's
+//! ([`TankMotion`], world frame, quaternion rotating tank vectors into world); gravity g
+//! (world frame) is the body's own ([`super::LiquidBody::set_gravity`]).
 
-use nalgebra::{Matrix3, UnitQuaternion, Vector3};
+use dynamics::port::{TankMotion, Wrench};
+use nalgebra::{Matrix3, Vector3};
 
 /// Standard gravity \[m/s²\].
 pub const STANDARD_GRAVITY: f64 = 9.81;
 
-/// The tank's motion at one instant (DESIGN.md port conventions: world frame vectors,
-/// quaternion rotating tank vectors into world).
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct TankMotion {
-    /// Orientation A of the tank frame (tank → world).
-    pub orientation: UnitQuaternion<f64>,
-    /// Acceleration of the tank origin a \[m/s²\], world frame.
-    pub acceleration: Vector3<f64>,
-    /// Angular velocity ω \[rad/s\], world frame.
-    pub angular_velocity: Vector3<f64>,
-    /// Angular acceleration α \[rad/s²\], world frame.
-    pub angular_acceleration: Vector3<f64>,
-    /// Gravity g \[m/s²\], world frame.
-    pub gravity: Vector3<f64>,
-}
-
-impl Default for TankMotion {
-    /// At rest, level, gravity (0, 0, −9.81).
-    fn default() -> Self {
-        TankMotion {
-            orientation: UnitQuaternion::identity(),
-            acceleration: Vector3::zeros(),
-            angular_velocity: Vector3::zeros(),
-            angular_acceleration: Vector3::zeros(),
-            gravity: Vector3::new(0.0, 0.0, -STANDARD_GRAVITY),
-        }
-    }
+/// Gravity (0, 0, −9.81) \[m/s²\], world frame: a liquid body's until set otherwise.
+pub fn standard_gravity() -> Vector3<f64> {
+    Vector3::new(0.0, 0.0, -STANDARD_GRAVITY)
 }
 
 /// The inertial-load operators in the tank frame.
@@ -60,21 +39,20 @@ pub struct FrameLoads {
     pub transport: Matrix3<f64>,
 }
 
-impl TankMotion {
-    /// The operators of the module doc.
-    pub fn frame_loads(&self) -> FrameLoads {
-        let to_tank = self.orientation.inverse();
-        let omega = (to_tank * self.angular_velocity).cross_matrix();
-        let alpha = (to_tank * self.angular_acceleration).cross_matrix();
-        FrameLoads {
-            specific_force: to_tank * (self.gravity - self.acceleration),
-            coriolis: omega * 2.0,
-            transport: alpha + omega * omega,
-        }
+/// The operators of the module doc for the tank moving with `motion` under `gravity`.
+pub fn frame_loads(motion: &TankMotion, gravity: &Vector3<f64>) -> FrameLoads {
+    let to_tank = motion.orientation().inverse();
+    let omega = (to_tank * motion.w).cross_matrix();
+    let alpha = (to_tank * motion.dw).cross_matrix();
+    FrameLoads {
+        specific_force: to_tank * (gravity - motion.a),
+        coriolis: omega * 2.0,
+        transport: alpha + omega * omega,
     }
+}
 
-    /// A tank frame vector in the world frame.
-    pub fn to_world(&self, v: &Vector3<f64>) -> Vector3<f64> {
-        self.orientation * v
-    }
+/// A tank-frame wrench in the world frame (the same point, world components).
+pub fn to_world(motion: &TankMotion, tank: &Wrench) -> Wrench {
+    let a = motion.orientation();
+    Wrench { force: a * tank.force, torque: a * tank.torque }
 }

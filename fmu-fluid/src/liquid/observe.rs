@@ -83,7 +83,7 @@ impl LiquidBody {
     /// [`LiquidBody::observe`], which every communication point calls.
     pub fn potential_energy(&self, q: &[f64]) -> f64 {
         let e = self.global_coordinates(q);
-        let load = self.motion().frame_loads().specific_force;
+        let load = self.frame_loads().specific_force;
         -self.mass().total() * load.dot(&self.centre_of_mass(&e)) + self.strain_energy(&e)
     }
 

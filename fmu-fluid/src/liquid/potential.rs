@@ -24,7 +24,8 @@ use std::f64::consts::PI;
 
 use nalgebra::Vector3;
 
-use super::motion::{TankMotion, STANDARD_GRAVITY};
+use super::motion::STANDARD_GRAVITY;
+use super::TankMotion;
 
 /// Odd modes [`ForcedBox::new`] sums: the wall elevation's terms fall as 1/n³, so 200
 /// leave about 1e-7 of it.
@@ -57,8 +58,7 @@ impl ForcedBox {
 
     /// The tank's motion at t as the liquid sees it: Ẍ along x, level, at rest.
     pub fn tank_motion(&self, t: f64) -> TankMotion {
-        let acceleration = Vector3::new(self.acceleration(t), 0.0, 0.0);
-        TankMotion { acceleration, ..TankMotion::default() }
+        TankMotion { a: Vector3::new(self.acceleration(t), 0.0, 0.0), ..TankMotion::at_rest() }
     }
 
     /// Wave number k_n and frequency ω_n of mode n.

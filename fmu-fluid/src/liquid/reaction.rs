@@ -32,7 +32,7 @@ use nalgebra::{Matrix6, Vector3, Vector6};
 
 use super::body::LiquidBody;
 use super::error::LiquidError;
-use super::wrench::{generalized_wrench, is_position, LiquidWrench, Wrench};
+use super::wrench::{generalized_wrench, is_position, LiquidWrench};
 
 /// A free coordinate's coupling with the tank's rigid motion, tank frame.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -56,11 +56,7 @@ impl LiquidBody {
         self.inertial_residual();
         let (e, r) = self.last_evaluation();
         let tank = -generalized_wrench(e, r, |_| true);
-        let world = Wrench {
-            force: self.motion().to_world(&tank.force),
-            torque: self.motion().to_world(&tank.torque),
-        };
-        Ok(LiquidWrench { tank, world })
+        Ok(LiquidWrench { tank, world: super::to_world(self.motion(), &tank) })
     }
 
     /// Each free coordinate's [`RigidCoupling`] at free coordinates `q`.

@@ -14,13 +14,14 @@
 //! search), and after eight halvings retried with 10 ε. Any point of the zero-mode
 //! family is an equilibrium.
 
+use dynamics::port::scalar_first;
 use dynamics::{LinearSolver, Pattern, Point, System, WeightedMatrix};
 
 use nalgebra::Vector3;
 
 use super::body::LiquidBody;
 use super::error::LiquidError;
-use super::motion::TankMotion;
+use super::TankMotion;
 
 /// Settings of [`settle`].
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -95,7 +96,7 @@ pub fn settle(
     }
     let zero = vec![0.0; n];
     let (mut r, mut r_trial, mut trial) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
-    let weight = body.mass().total() * body.motion().frame_loads().specific_force.norm();
+    let weight = body.mass().total() * body.frame_loads().specific_force.norm();
     let tolerance = p.tolerance * weight.max(f64::MIN_POSITIVE);
     let mut norm = residual_at_rest(body, q, &zero, &mut r).ok_or(LiquidError::NotSettled {
         iterations: 0,
@@ -200,11 +201,12 @@ fn shifted_newton_step(
 fn blend(from: &TankMotion, to: &TankMotion, s: f64) -> TankMotion {
     let lerp = |a: &Vector3<f64>, b: &Vector3<f64>| a + (b - a) * s;
     TankMotion {
-        orientation: from.orientation.slerp(&to.orientation, s),
-        acceleration: lerp(&from.acceleration, &to.acceleration),
-        angular_velocity: lerp(&from.angular_velocity, &to.angular_velocity),
-        angular_acceleration: lerp(&from.angular_acceleration, &to.angular_acceleration),
-        gravity: lerp(&from.gravity, &to.gravity),
+        r: lerp(&from.r, &to.r),
+        q: scalar_first(&from.orientation().slerp(&to.orientation(), s)),
+        v: lerp(&from.v, &to.v),
+        w: lerp(&from.w, &to.w),
+        a: lerp(&from.a, &to.a),
+        dw: lerp(&from.dw, &to.dw),
     }
 }
 

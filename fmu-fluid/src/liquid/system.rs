@@ -8,9 +8,9 @@ use dynamics::{Blocks, ModelError, Pattern, Point, System, Tangent};
 use super::body::LiquidBody;
 use super::error::LiquidError;
 use super::modal::{ModalBasis, ModalLiquid};
-use super::motion::TankMotion;
 use super::observe::Observation;
 use super::wrench::LiquidWrench;
+use super::TankMotion;
 
 /// The full body, or the body in a modal basis.
 #[derive(Clone, Debug)]
@@ -36,6 +36,14 @@ impl LiquidSystem {
         }
     }
 
+    /// The full body, mutable (its tank motion and gravity).
+    fn body_mut(&mut self) -> &mut LiquidBody {
+        match self {
+            LiquidSystem::Full(b) => b,
+            LiquidSystem::Modal(m) => m.body_mut(),
+        }
+    }
+
     /// The modal basis, if reduced.
     pub fn basis(&self) -> Option<&Arc<ModalBasis>> {
         match self {
@@ -46,10 +54,12 @@ impl LiquidSystem {
 
     /// Sets the tank's motion.
     pub fn set_motion(&mut self, motion: TankMotion) {
-        match self {
-            LiquidSystem::Full(b) => b.set_motion(motion),
-            LiquidSystem::Modal(m) => m.body_mut().set_motion(motion),
-        }
+        self.body_mut().set_motion(motion);
+    }
+
+    /// Sets gravity \[m/s²\], world frame.
+    pub fn set_gravity(&mut self, gravity: nalgebra::Vector3<f64>) {
+        self.body_mut().set_gravity(gravity);
     }
 
     /// The wrench on the tank at `x` (the system's coordinates): the walls' and the

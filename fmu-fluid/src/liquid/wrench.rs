@@ -17,34 +17,8 @@
 //! functions sum to one). Walls and contact may act together: the fixed rows of the
 //! residual already hold −Q_c, so the two parts add without double counting.
 
+pub use dynamics::port::Wrench;
 use nalgebra::Vector3;
-
-/// A force \[N\] and a torque \[N·m\] about a stated point, in a stated frame.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub struct Wrench {
-    pub force: Vector3<f64>,
-    pub torque: Vector3<f64>,
-}
-
-impl std::ops::Neg for Wrench {
-    type Output = Wrench;
-    fn neg(self) -> Wrench {
-        Wrench { force: -self.force, torque: -self.torque }
-    }
-}
-
-impl std::ops::Add for Wrench {
-    type Output = Wrench;
-    fn add(self, other: Wrench) -> Wrench {
-        Wrench { force: self.force + other.force, torque: self.torque + other.torque }
-    }
-}
-
-impl std::ops::AddAssign for Wrench {
-    fn add_assign(&mut self, other: Wrench) {
-        *self = *self + other;
-    }
-}
 
 /// The liquid's wrench on the tank, torque about the tank origin.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]

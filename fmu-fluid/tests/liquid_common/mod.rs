@@ -1,6 +1,7 @@
 //! Shared set-up of the liquid tests: box tanks, settling, finite differences.
 #![allow(dead_code)]
 
+use dynamics::port::scalar_first;
 use dynamics::{Block, Point, System};
 use fluid::ancf_fidelity::{Coordinates, CONTACT_SETTLE_SHIFTS};
 use fluid::liquid::TankMotion;
@@ -91,11 +92,11 @@ pub fn at_rest<'a>(q: &'a [f64], zero: &'a [f64]) -> Point<'a> {
 /// A spinning, tumbling tank: every inertial term nonzero.
 pub fn tumbling() -> TankMotion {
     TankMotion {
-        orientation: UnitQuaternion::from_euler_angles(0.2, -0.1, 0.7),
-        acceleration: Vector3::new(1.0, -2.0, 0.5),
-        angular_velocity: Vector3::new(0.3, -0.5, 0.8),
-        angular_acceleration: Vector3::new(-1.0, 0.4, 0.6),
-        ..TankMotion::default()
+        q: scalar_first(&UnitQuaternion::from_euler_angles(0.2, -0.1, 0.7)),
+        a: Vector3::new(1.0, -2.0, 0.5),
+        w: Vector3::new(0.3, -0.5, 0.8),
+        dw: Vector3::new(-1.0, 0.4, 0.6),
+        ..TankMotion::at_rest()
     }
 }
 

@@ -3,6 +3,7 @@
 
 use std::sync::OnceLock;
 
+use dynamics::port::{TankPort, WrenchPort};
 use fmi2::slave::ModelError;
 
 use crate::variables::{self, TIRE_COUNT};
@@ -22,13 +23,9 @@ pub(super) struct Ports {
     pub(super) vy0: u32,
     pub(super) step: u32,
     pub(super) rho_inf: u32,
-    pub(super) force: [u32; 3],
-    pub(super) r: [u32; 3],
-    pub(super) q: [u32; 4],
-    pub(super) v: [u32; 3],
-    pub(super) w: [u32; 3],
-    pub(super) a: [u32; 3],
-    pub(super) dw: [u32; 3],
+    /// The tank port's motion (outputs) and wrench (inputs), DESIGN.md's contract.
+    pub(super) tank: TankPort,
+    pub(super) wrench: WrenchPort,
     pub(super) spring: [u32; 2],
     pub(super) energy: u32,
     // The truck.
@@ -46,7 +43,6 @@ pub(super) struct Ports {
     pub(super) payload_inertia: [u32; 3],
     pub(super) payload_offset: [u32; 3],
     pub(super) tank_position: [u32; 3],
-    pub(super) torque: [u32; 3],
     pub(super) tire_normal: [u32; TIRE_COUNT],
     pub(super) tire_lateral: [u32; TIRE_COUNT],
     pub(super) tire_longitudinal: [u32; TIRE_COUNT],
@@ -78,13 +74,10 @@ pub(super) fn ports() -> &'static Ports {
             vy0: t.real_vr("tank.vy0"),
             step: t.real_vr("solver.step"),
             rho_inf: t.real_vr("solver.rho_inf"),
-            force: vector("wrench.f"),
-            r: vector("tank.r"),
-            q: vector("tank.q"),
-            v: vector("tank.v"),
-            w: vector("tank.w"),
-            a: vector("tank.a"),
-            dw: vector("tank.dw"),
+            tank: TankPort::resolve("tank", |name| t.find_real(name))
+                .unwrap_or_else(|e| panic!("{e}")),
+            wrench: WrenchPort::resolve("wrench", |name| t.find_real(name))
+                .unwrap_or_else(|e| panic!("{e}")),
             spring: vector("spring.force"),
             energy: t.real_vr("vehicle.energy"),
             maneuver: t.integer_vr("maneuver"),
@@ -101,7 +94,6 @@ pub(super) fn ports() -> &'static Ports {
             payload_inertia: vector("payload.inertia"),
             payload_offset: vector("payload.offset"),
             tank_position: vector("tank.position"),
-            torque: vector("wrench.t"),
             tire_normal: vector("tire.normal"),
             tire_lateral: vector("tire.lateral"),
             tire_longitudinal: vector("tire.longitudinal"),

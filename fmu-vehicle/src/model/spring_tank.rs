@@ -6,7 +6,9 @@ use fmi2::slave::{
     Derivative, InputDerivatives, ModelError, StateError, StateReader, StateWriter, Step, Values,
 };
 
+use dynamics::port::TankMotion;
 use dynamics::State;
+use nalgebra::Vector3;
 
 use super::ports::{invalid, ports};
 use crate::solver::Solver;
@@ -58,7 +60,7 @@ impl SpringTankRun {
 
     /// The horizontal liquid force held at its current input value.
     fn held_force(values: &Values) -> [f64; 2] {
-        let f = ports().force;
+        let f = ports().wrench.force;
         [values.real[f[0] as usize], values.real[f[1] as usize]]
     }
 
@@ -81,7 +83,7 @@ impl SpringTankRun {
             self.started = true;
         }
         let (t0, h, t_end) = (step.t, step.h, step.t + step.h);
-        let f = ports().force;
+        let f = ports().wrench.force;
         let liquid = |t: f64| {
             // τ = h exactly at the end, so the end-of-step acceleration sees the very
             // input value the layer extrapolates to t + h.
@@ -122,18 +124,14 @@ impl SpringTankRun {
         let p = ports();
         let (r, v, a) = (self.r(), self.v(), self.a());
         let z0 = self.tank.params().z0;
+        let tank = TankMotion {
+            r: Vector3::new(r[0], r[1], z0),
+            v: Vector3::new(v[0], v[1], 0.0),
+            a: Vector3::new(a[0], a[1], 0.0),
+            ..TankMotion::at_rest()
+        };
+        p.tank.write(&tank, &mut values.real);
         let mut set = |vr: u32, x: f64| values.real[vr as usize] = x;
-        for i in 0..3 {
-            let (ri, vi, ai) = if i < 2 { (r[i], v[i], a[i]) } else { (z0, 0.0, 0.0) };
-            set(p.r[i], ri);
-            set(p.v[i], vi);
-            set(p.a[i], ai);
-            set(p.w[i], 0.0);
-            set(p.dw[i], 0.0);
-        }
-        for (i, &vr) in p.q.iter().enumerate() {
-            set(vr, if i == 0 { 1.0 } else { 0.0 });
-        }
         let spring = self.tank.spring_force(r);
         set(p.spring[0], spring[0]);
         set(p.spring[1], spring[1]);
@@ -155,13 +153,13 @@ impl SpringTankRun {
         let k = self.tank.params().stiffness;
         let m = self.tank.mass();
         for i in 0..2 {
-            if vr == p.r[i] {
+            if vr == p.tank.r[i] {
                 return pick(v[i], a[i]);
             }
-            if vr == p.v[i] {
+            if vr == p.tank.v[i] {
                 return pick(a[i], j[i]);
             }
-            if vr == p.a[i] {
+            if vr == p.tank.a[i] {
                 return pick(j[i], dj[i]);
             }
             if vr == p.spring[i] {
@@ -194,13 +192,13 @@ impl SpringTankRun {
         for (o, &unknown) in out.iter_mut().zip(d.unknowns) {
             *o = 0.0;
             for i in 0..2 {
-                if unknown == p.a[i] {
+                if unknown == p.tank.a[i] {
                     // A known listed twice counts twice (J times the seed vector).
                     let seed: f64 = d
                         .knowns
                         .iter()
                         .zip(d.seed)
-                        .filter(|(&k, _)| k == p.force[i])
+                        .filter(|(&k, _)| k == p.wrench.force[i])
                         .map(|(_, &s)| s)
                         .sum();
                     *o = seed * inverse_mass;
@@ -218,7 +216,7 @@ impl SpringTankRun {
         orders: &[i32],
         out: &mut [f64],
     ) {
-        let f = ports().force;
+        let f = ports().wrench.force;
         let (d1, d2): (Vec<f64>, Vec<f64>) =
             (0..2).map(|i| inputs.rates_at(f[i] as usize, 0.0)).unzip();
         let rates = [[d1[0], d1[1]], [d2[0], d2[1]]];

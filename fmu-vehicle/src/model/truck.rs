@@ -12,7 +12,8 @@ use fmi2::slave::{
 };
 use nalgebra::{Vector3, Vector4};
 
-use dynamics::multibody::Motion;
+use dynamics::multibody::rotation;
+use dynamics::port::{TankMotion, Wrench};
 use dynamics::{State, System};
 
 use super::ports::{invalid, ports, Ports};
@@ -22,9 +23,6 @@ use crate::truck::{Maneuver, ManeuverKind, Truck, TruckParams};
 use crate::variables::{
     MANEUVER_BRAKING, MANEUVER_CURVE, MANEUVER_LANE_CHANGE, MANEUVER_STRAIGHT, TIRE_COUNT,
 };
-
-/// Wrench (force, torque about the tank origin), world frame [N, N·m].
-type Wrench = [f64; 6];
 
 const IDENTITY: Vector4<f64> = Vector4::new(1.0, 0.0, 0.0, 0.0);
 
@@ -164,7 +162,7 @@ impl TruckRun {
     /// rolling freely.
     pub(super) fn from(values: &Values) -> Result<TruckRun, ModelError> {
         let zero = InputDerivatives::zero(values.real.len());
-        let static_load = -Self::wrench_at(values, &zero, 0.0)[2];
+        let static_load = -Self::wrench_at(values, &zero, 0.0).force.z;
         Self::with_static_load(values, static_load)
     }
 
@@ -212,14 +210,11 @@ impl TruckRun {
 
     /// The wrench inputs at τ into the current step.
     fn wrench_at(values: &Values, inputs: &InputDerivatives, tau: f64) -> Wrench {
-        let p = ports();
-        let vrs = [p.force, p.torque].concat();
-        std::array::from_fn(|k| inputs.value_at(values, vrs[k] as usize, tau))
+        ports().wrench.read(|vr| inputs.value_at(values, vr as usize, tau))
     }
 
     fn apply(truck: &mut Truck, offset: Vector3<f64>, w: &Wrench) {
-        let (f, t) = (Vector3::new(w[0], w[1], w[2]), Vector3::new(w[3], w[4], w[5]));
-        truck.mb.set_load(truck.sprung, f, offset, t);
+        truck.mb.set_load(truck.sprung, w.force, offset, w.torque);
     }
 
     /// Consistent accelerations at the start, from the current inputs.
@@ -294,7 +289,7 @@ impl TruckRun {
 
     /// Motion of the tank frame (origin `tank_offset` on the sprung mass, axes the
     /// sprung mass's).
-    fn tank_motion(&self, truck: &Truck, s: &State) -> Motion {
+    fn tank_motion(&self, truck: &Truck, s: &State) -> TankMotion {
         truck.mb.frame_motion(truck.sprung, &self.tank_offset, &IDENTITY, &s.q, &s.v, &s.vdot)
     }
 
@@ -315,18 +310,8 @@ impl TruckRun {
         values: &mut Values,
     ) -> Result<(), ModelError> {
         let p: &Ports = ports();
-        let m = self.tank_motion(truck, s);
+        p.tank.write(&self.tank_motion(truck, s), &mut values.real);
         let mut set = |vr: u32, x: f64| values.real[vr as usize] = x;
-        for i in 0..3 {
-            set(p.r[i], m.r[i]);
-            set(p.v[i], m.v[i]);
-            set(p.w[i], m.w[i]);
-            set(p.a[i], m.a[i]);
-            set(p.dw[i], m.dw[i]);
-        }
-        for i in 0..4 {
-            set(p.q[i], m.p[i]);
-        }
         let tires = truck.tire_outputs(&s.q, &s.v);
         for (k, tire) in tires.iter().enumerate().take(TIRE_COUNT) {
             let (fz, fy, fx) = tire.map_or((0.0, 0.0, 0.0), |o| (o.fz, o.brush.fy, o.brush.fx));
@@ -335,7 +320,7 @@ impl TruckRun {
             set(p.tire_longitudinal[k], fx);
         }
         let sprung = truck.mb.motion(truck.sprung, &s.q, &s.v, &s.vdot);
-        set(p.vehicle_speed, (sprung.rotation().transpose() * sprung.v).x);
+        set(p.vehicle_speed, (rotation(&sprung.q).transpose() * sprung.v).x);
         set(p.path_error, truck.path_error(s.t, &s.q));
         let angles = truck.steering_angles(&s.q);
         set(p.steering[0], angles[0]);
@@ -374,7 +359,7 @@ impl TruckRun {
         out: &mut [f64],
     ) -> Result<(), ModelError> {
         let p = ports();
-        let wrench_vrs = [p.force, p.torque].concat();
+        let wrench_vrs = [p.wrench.force, p.wrench.torque].concat();
         let mut seed = [0.0; 6];
         for (&known, &s) in d.knowns.iter().zip(d.seed) {
             if let Some(k) = wrench_vrs.iter().position(|&vr| vr == known) {
@@ -388,16 +373,19 @@ impl TruckRun {
         }
         let scale = SEED_NORM / norm;
         let base = Self::wrench_at(values, &InputDerivatives::zero(values.real.len()), 0.0);
-        let pushed: Wrench = std::array::from_fn(|k| base[k] + scale * seed[k]);
+        let pushed = Wrench {
+            force: base.force + Vector3::from_fn(|k, _| scale * seed[k]),
+            torque: base.torque + Vector3::from_fn(|k, _| scale * seed[3 + k]),
+        };
         let truck = self.build();
         let (a0, a1) =
             (self.accelerations(&self.state, &base)?, self.accelerations(&self.state, &pushed)?);
         let (m0, m1) = (self.tank_motion(&truck, &a0), self.tank_motion(&truck, &a1));
         for (o, &unknown) in out.iter_mut().zip(d.unknowns) {
             for i in 0..3 {
-                if unknown == p.a[i] {
+                if unknown == p.tank.a[i] {
                     *o = (m1.a[i] - m0.a[i]) / scale;
-                } else if unknown == p.dw[i] {
+                } else if unknown == p.tank.dw[i] {
                     *o = (m1.dw[i] - m0.dw[i]) / scale;
                 }
             }

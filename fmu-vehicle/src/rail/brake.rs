@@ -21,7 +21,8 @@
 //! pipe's propagation speed c_p). *ECP* brakes every car at once (or car i after
 //! i × `ecp_skew`, an asymmetry for studies). Both with the same build-up.
 
-use dynamics::multibody::{rotation, BodyId, BodyMotion, ForceElement, Wrench};
+use dynamics::multibody::{rotation, BodyId, BodyMotion, ForceElement};
+use dynamics::port::Wrench;
 use nalgebra::Vector3;
 
 /// km/h in m/s.
@@ -207,8 +208,8 @@ impl ForceElement for BrakeElement {
         let spin = (motion[0].w - motion[1].w).dot(&axle);
         let sign = spin / (spin * spin + SPIN_EPSILON * SPIN_EPSILON).sqrt();
         let torque = axle * (self.torque(t, &motion[0]) * sign);
-        let z = Vector3::zeros();
-        [(z, -torque), (z, torque)]
+        let force = Vector3::zeros();
+        [Wrench { force, torque: -torque }, Wrench { force, torque }]
     }
 }
 

@@ -23,8 +23,9 @@
 use std::sync::Arc;
 
 use dynamics::multibody::{
-    from_axis_angle, rotation, Body, BodyId, BodyMotion, ForceElement, Multibody, Wrench,
+    from_axis_angle, rotation, Body, BodyId, BodyMotion, ForceElement, Multibody,
 };
+use dynamics::port::Wrench;
 use dynamics::State;
 use nalgebra::{Matrix3, Vector3, Vector4};
 
@@ -120,8 +121,8 @@ impl ForceElement for YawDamper {
     fn wrench(&mut self, _t: f64, m: &[BodyMotion; 2]) -> [Wrench; 2] {
         let z = (rotation(&m[1].p) * Vector3::z()).normalize();
         let torque = z * (-self.damping * (m[0].w - m[1].w).dot(&z));
-        let zero = Vector3::zeros();
-        [(zero, torque), (zero, -torque)]
+        let force = Vector3::zeros();
+        [Wrench { force, torque }, Wrench { force, torque: -torque }]
     }
 }
 

@@ -9,7 +9,8 @@
 //! lift, checked after every step and after a failed one (a climbing wheel is the
 //! likeliest reason for Newton to fail).
 
-use dynamics::multibody::Motion;
+use dynamics::multibody::rotation;
+use dynamics::port::{TankMotion, Wrench};
 use dynamics::{Report, State};
 use nalgebra::{Vector3, Vector4};
 
@@ -124,20 +125,16 @@ const IDENTITY: Vector4<f64> = Vector4::new(1.0, 0.0, 0.0, 0.0);
 impl Train {
     /// The tank frame's motion of car `car` at a state (origin at the tank origin, axes
     /// the car body's).
-    pub fn tank_motion(&self, car: usize, s: &State) -> Motion {
+    pub fn tank_motion(&self, car: usize, s: &State) -> TankMotion {
         let c = &self.cars[car];
         self.system.mb.frame_motion(c.body, &c.tank_offset, &IDENTITY, &s.q, &s.v, &s.vdot)
     }
 
     /// Applies the liquid's wrench on car `car`'s tank until changed: force [N] and
     /// torque about the tank origin [N·m], world frame (DESIGN.md's port contract).
-    pub fn apply_tank_wrench(&mut self, car: usize, wrench: &[f64; 6]) {
+    pub fn apply_tank_wrench(&mut self, car: usize, wrench: &Wrench) {
         let c = &self.cars[car];
-        let (f, t) = (
-            Vector3::new(wrench[0], wrench[1], wrench[2]),
-            Vector3::new(wrench[3], wrench[4], wrench[5]),
-        );
-        self.system.mb.set_load(c.body, f, c.tank_offset, t);
+        self.system.mb.set_load(c.body, wrench.force, c.tank_offset, wrench.torque);
     }
 }
 
@@ -228,7 +225,7 @@ impl RailRun {
                 .iter()
                 .map(|b| {
                     let m = sys.mb.motion(b.wheelset, &s.q, &s.v, &s.vdot);
-                    let bm = dynamics::multibody::BodyMotion { r: m.r, p: m.p, v: m.v, w: m.w };
+                    let bm = dynamics::multibody::BodyMotion { r: m.r, p: m.q, v: m.v, w: m.w };
                     b.torque(s.t, &bm) / b.radius
                 })
                 .sum();
@@ -251,12 +248,12 @@ impl RailRun {
 fn wheelset_output(
     g: &WheelsetGeometry,
     f: &WheelsetForces,
-    m: &Motion,
+    m: &TankMotion,
     static_loads: [f64; 2],
 ) -> WheelsetOutput {
     let (n, b) = (g.frame.normal(), g.frame.binormal());
     let local = g.frame.rotation.transpose();
-    let axle = local * m.rotation() * Vector3::y();
+    let axle = local * rotation(&m.q) * Vector3::y();
     let mut wheels = [WheelOutput::default(); 2];
     for (k, sigma) in SIDES.into_iter().enumerate() {
         // Forces ON the rail: the opposite of the patch forces on the wheel.

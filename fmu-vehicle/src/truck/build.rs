@@ -11,7 +11,7 @@ use super::maneuver::Maneuver;
 use super::params::{composite, TruckParams};
 use super::tire_element::TireElement;
 use crate::tire::{GroundPlane, TireOutput};
-use dynamics::multibody::{Body, BodyId, BodyMotion, Multibody, PathFn, TimeFn};
+use dynamics::multibody::{rotation, Body, BodyId, BodyMotion, Multibody, PathFn, TimeFn};
 use nalgebra::{Matrix3, Vector3, Vector4};
 
 /// The assembled truck with the ids of its bodies.
@@ -231,10 +231,10 @@ impl Truck {
     /// (rotation about the axle's z, left turns positive).
     pub fn steering_angles(&self, q: &[f64]) -> [f64; 2] {
         let axle = self.mb.motion(self.axles[0], q, &vec![0.0; q.len()], &vec![0.0; q.len()]);
-        let a = axle.rotation();
+        let a = rotation(&axle.q);
         self.knuckles.map(|k| {
             let m = self.mb.motion(k, q, &vec![0.0; q.len()], &vec![0.0; q.len()]);
-            let y = a.transpose() * m.rotation() * Vector3::y();
+            let y = a.transpose() * rotation(&m.q) * Vector3::y();
             (-y.x).atan2(y.y)
         })
     }
@@ -242,7 +242,7 @@ impl Truck {
     /// Raw motion of `b` at (q, v) as a force element sees it.
     pub fn body_motion(&self, b: BodyId, q: &[f64], v: &[f64]) -> BodyMotion {
         let m = self.mb.motion(b, q, v, &vec![0.0; q.len()]);
-        BodyMotion { r: m.r, p: m.p, v: m.v, w: m.w }
+        BodyMotion { r: m.r, p: m.q, v: m.v, w: m.w }
     }
 
     /// Tire outputs of the ten wheels at (q, v), in the order of `wheels`.

@@ -4,7 +4,8 @@
 //! already the moment about the wheel centre, so the wrench is (F, M) directly.
 
 use crate::tire::{evaluate, GroundPlane, TireOutput, TireParams, WheelState};
-use dynamics::multibody::{rotation, BodyId, BodyMotion, ForceElement, Wrench, GROUND};
+use dynamics::multibody::{rotation, BodyId, BodyMotion, ForceElement, GROUND};
+use dynamics::port::Wrench;
 use nalgebra::Vector3;
 
 /// One tire between a wheel body and the ground plane.
@@ -38,10 +39,9 @@ impl ForceElement for TireElement {
     }
 
     fn wrench(&mut self, _t: f64, motion: &[BodyMotion; 2]) -> [Wrench; 2] {
-        let z = Vector3::zeros();
         match self.output(&motion[0]) {
-            Some(o) => [(o.force, o.torque), (z, z)],
-            None => [(z, z), (z, z)],
+            Some(o) => [Wrench { force: o.force, torque: o.torque }, Wrench::default()],
+            None => [Wrench::default(); 2],
         }
     }
 }

@@ -140,9 +140,8 @@ impl Monolithic {
         vehicle.configure(&vv).map_err(model_error("vehicle"))?;
         vehicle.calculate(&mut vv).map_err(model_error("vehicle"))?;
         let parts = vehicle.truck_parts().expect("checked above");
-        let gravity = body.motion().gravity;
         let carrier = Carrier { truck: parts.truck, tank_offset: parts.tank_offset };
-        let system = Coupled::new(body, carrier, TankLink { gravity });
+        let system = Coupled::new(body, carrier, TankLink);
         let state = joined_state(&system, &liquid_state, &parts.state);
         let params = joined_params(&liquid_params, &parts.solver, plan.step);
         Ok(Monolithic {

@@ -26,10 +26,10 @@
 
 use std::ops::Range;
 
-use dynamics::multibody::Motion;
+use dynamics::port::{TankMotion, Wrench};
 use dynamics::{Block, Blocks, Link, ModelError, Pattern, Point, System, Tangent};
-use fluid::liquid::{LiquidBody, TankMotion, Wrench};
-use nalgebra::{Matrix6, Quaternion, SMatrix, SVector, UnitQuaternion, Vector3, Vector4};
+use fluid::liquid::LiquidBody;
+use nalgebra::{Matrix6, SMatrix, SVector, Vector3, Vector4};
 use vehicle::truck::Truck;
 
 /// Coordinates of a body in the multibody system: r (3) and Euler parameters p (4).
@@ -50,7 +50,7 @@ pub struct Carrier {
 
 impl Carrier {
     /// The tank frame's motion at `x` (the truck's point).
-    pub fn tank_motion(&self, x: &Point) -> Motion {
+    pub fn tank_motion(&self, x: &Point) -> TankMotion {
         let mb = &self.truck.mb;
         mb.frame_motion(self.truck.sprung, &self.tank_offset, &IDENTITY, x.q, x.v, x.vdot)
     }
@@ -111,24 +111,9 @@ impl System for Carrier {
     }
 }
 
-/// The liquid's view of the tank frame's motion under `gravity`.
-pub fn liquid_motion(m: &Motion, gravity: Vector3<f64>) -> TankMotion {
-    let p = m.p;
-    TankMotion {
-        orientation: UnitQuaternion::from_quaternion(Quaternion::new(p[0], p[1], p[2], p[3])),
-        acceleration: m.a,
-        angular_velocity: m.w,
-        angular_acceleration: m.dw,
-        gravity,
-    }
-}
-
 /// The tank port: motion from the truck to the liquid, wrench back, and the mass
-/// coupling of the two in the tangent.
-pub struct TankLink {
-    /// Gravity as the liquid sees it (fluid.fmu's `gravity`) \[m/s²\].
-    pub gravity: Vector3<f64>,
-}
+/// coupling of the two in the tangent (the liquid keeps its own gravity).
+pub struct TankLink;
 
 fn liquid_error(e: fluid::liquid::LiquidError) -> ModelError {
     ModelError(format!("liquid: {e}"))
@@ -149,7 +134,7 @@ impl Link<LiquidBody, Carrier> for TankLink {
         x: &Point,
     ) -> Result<(), ModelError> {
         let (xa, xb) = split(a, b, x);
-        a.set_motion(liquid_motion(&b.tank_motion(&xb), self.gravity));
+        a.set_motion(b.tank_motion(&xb));
         let w = a.inertial_wrench(&xa).map_err(liquid_error)?;
         b.set_wrench(&w.world);
         Ok(())
@@ -194,7 +179,7 @@ impl Link<LiquidBody, Carrier> for TankLink {
         let sprung: Vec<usize> = b.sprung_columns().map(|j| nqa + j).collect();
         let l = b.tank_jacobian(xb.q, xb.v);
         let g = b.truck.mb.load_map(b.truck.sprung, xb.q);
-        let rot = a.motion().orientation;
+        let rot = a.motion().orientation();
         for row in a.rigid_coupling(xa.q).map_err(liquid_error)? {
             let c = SVector::<f64, 6>::from_iterator(
                 (rot * row.force).iter().chain((rot * row.torque).iter()).copied(),

@@ -18,7 +18,7 @@ use std::time::Instant;
 use dynamics::GeneralizedAlpha;
 
 pub use build::Monolithic;
-pub use link::{liquid_motion, Carrier, TankLink};
+pub use link::{Carrier, TankLink};
 
 use crate::output::{Progress, Report};
 use crate::run::{steps, Options, Outcome, Rows, RunError};
@@ -135,7 +135,7 @@ impl<'a> Runner<'a> {
         let (liquid, truck) = m.split(&m.state);
         let text = |e: fmi2::slave::ModelError| e.to_string();
         m.vehicle.model.write_truck_outputs(&truck, &mut m.vehicle.values).map_err(text)?;
-        let motion = liquid_motion(&m.system.b.tank_motion(&truck.point()), m.system.link.gravity);
+        let motion = m.system.b.tank_motion(&truck.point());
         let ancf = m.fluid.model.ancf_liquid_mut().expect("checked by Monolithic::new");
         ancf.set_state(&liquid, motion);
         m.fluid.model.write_liquid_outputs(&mut m.fluid.values).map_err(text)?;
