@@ -11,7 +11,7 @@ use dynamics::port::{TankMotion, TankPort, Wrench, WrenchPort};
 use dynamics::Budget;
 use fmi2::slave::{
     Derivative, InputDerivatives, Model, ModelError, ModelInfo, StateError, StateReader,
-    StateWriter, Step, Values,
+    StateWriter, Step, Values, VariableTable,
 };
 use nalgebra::Vector3;
 use num_dual::{Dual2_64, Dual64};
@@ -83,65 +83,87 @@ struct Ports {
     inertia: [(usize, usize, u32); 6],
 }
 
-fn vector<const N: usize>(prefix: &str) -> [u32; N] {
-    let t = &variables::info().variables;
-    std::array::from_fn(|i| t.real_vr(&format!("{prefix}[{}]", i + 1)))
+impl Ports {
+    /// Every handle from the variable table, or the first name the table lacks.
+    fn resolve(t: &VariableTable) -> Result<Ports, String> {
+        let real = |name: &str| t.find_real(name);
+        let mut inertia = [(0, 0, 0); 6];
+        for (entry, (r, c)) in
+            inertia.iter_mut().zip([(0, 0), (1, 1), (2, 2), (0, 1), (0, 2), (1, 2)])
+        {
+            *entry = (r, c, real(&format!("liquid.inertia[{},{}]", r + 1, c + 1))?);
+        }
+        let mut mesh_n = [0; 3];
+        for (i, vr) in mesh_n.iter_mut().enumerate() {
+            *vr = t.find_integer(&format!("mesh.n[{}]", i + 1))?;
+        }
+        let mut solver_counts = [0; 4];
+        for (vr, c) in solver_counts.iter_mut().zip([
+            "steps",
+            "rejections",
+            "newton_iterations",
+            "factorizations",
+        ]) {
+            *vr = t.find_integer(&format!("solver.{c}"))?;
+        }
+        Ok(Ports {
+            fidelity: t.find_integer("fidelity")?,
+            input_axes: t.find_integer("input.axes")?,
+            mesh_n,
+            solver_step: real("solver.step")?,
+            solver_tolerance: real("solver.tolerance")?,
+            reuse_jacobian: t.find_boolean("solver.reuse_jacobian")?,
+            modes: t.find_integer("liquid.modes")?,
+            bulk_modulus: real("liquid.bulk_modulus")?,
+            rotation_penalty: real("liquid.rotation_penalty")?,
+            node_rotation_penalty: real("liquid.node_rotation_penalty")?,
+            hourglass_penalty: real("liquid.hourglass_penalty")?,
+            barrier_penalty: real("liquid.barrier_penalty")?,
+            viscosity: real("liquid.viscosity")?,
+            contact_stiffness: real("contact.stiffness")?,
+            contact_friction: real("contact.friction")?,
+            max_substeps: t.find_integer("solver.max_substeps")?,
+            max_step_time: real("solver.max_step_time")?,
+            layer_frequency: real("contact.layer_frequency")?,
+            volume_error: real("liquid.volume_error")?,
+            min_det_j: real("liquid.min_det_j")?,
+            kinetic_energy: real("liquid.kinetic_energy")?,
+            solver_counts,
+            shape: t.find_integer("tank.shape")?,
+            radius: real("tank.radius")?,
+            length: real("tank.length")?,
+            head_length: real("tank.head_length")?,
+            width: real("tank.width")?,
+            height: real("tank.height")?,
+            fill: real("fill")?,
+            density: real("density")?,
+            gravity: t.find_real_vector("gravity")?,
+            tank: TankPort::resolve("tank", real)?,
+            wrench: WrenchPort::resolve("wrench", real)?,
+            body_f: t.find_real_vector("body.f")?,
+            body_w: t.find_real_vector("body.w")?,
+            body_dw: t.find_real_vector("body.dw")?,
+            body_euler: t.find_real_vector("body.euler")?,
+            body_wrench: WrenchPort::resolve("body.wrench", real)?,
+            com: t.find_real_vector("liquid.com")?,
+            capacity: real("tank.capacity")?,
+            volume: real("liquid.volume")?,
+            mass: real("liquid.mass")?,
+            inertia,
+        })
+    }
+}
+
+/// Checks that every handle the model uses is in its variable table: the packaging
+/// tool runs it, so that a misspelt name fails the FMU's build.
+pub fn check_ports() -> Result<(), String> {
+    Ports::resolve(&variables::info().variables).map(|_| ())
 }
 
 fn ports() -> &'static Ports {
     static PORTS: OnceLock<Ports> = OnceLock::new();
-    PORTS.get_or_init(|| {
-        let t = &variables::info().variables;
-        let real = |name: &str| t.find_real(name);
-        let inertia = [(0, 0), (1, 1), (2, 2), (0, 1), (0, 2), (1, 2)]
-            .map(|(r, c)| (r, c, t.real_vr(&format!("liquid.inertia[{},{}]", r + 1, c + 1))));
-        Ports {
-            fidelity: t.integer_vr("fidelity"),
-            input_axes: t.integer_vr("input.axes"),
-            mesh_n: std::array::from_fn(|i| t.integer_vr(&format!("mesh.n[{}]", i + 1))),
-            solver_step: t.real_vr("solver.step"),
-            solver_tolerance: t.real_vr("solver.tolerance"),
-            reuse_jacobian: t.boolean_vr("solver.reuse_jacobian"),
-            modes: t.integer_vr("liquid.modes"),
-            bulk_modulus: t.real_vr("liquid.bulk_modulus"),
-            rotation_penalty: t.real_vr("liquid.rotation_penalty"),
-            node_rotation_penalty: t.real_vr("liquid.node_rotation_penalty"),
-            hourglass_penalty: t.real_vr("liquid.hourglass_penalty"),
-            barrier_penalty: t.real_vr("liquid.barrier_penalty"),
-            viscosity: t.real_vr("liquid.viscosity"),
-            contact_stiffness: t.real_vr("contact.stiffness"),
-            contact_friction: t.real_vr("contact.friction"),
-            max_substeps: t.integer_vr("solver.max_substeps"),
-            max_step_time: t.real_vr("solver.max_step_time"),
-            layer_frequency: t.real_vr("contact.layer_frequency"),
-            volume_error: t.real_vr("liquid.volume_error"),
-            min_det_j: t.real_vr("liquid.min_det_j"),
-            kinetic_energy: t.real_vr("liquid.kinetic_energy"),
-            solver_counts: ["steps", "rejections", "newton_iterations", "factorizations"]
-                .map(|c| t.integer_vr(&format!("solver.{c}"))),
-            shape: t.integer_vr("tank.shape"),
-            radius: t.real_vr("tank.radius"),
-            length: t.real_vr("tank.length"),
-            head_length: t.real_vr("tank.head_length"),
-            width: t.real_vr("tank.width"),
-            height: t.real_vr("tank.height"),
-            fill: t.real_vr("fill"),
-            density: t.real_vr("density"),
-            gravity: vector("gravity"),
-            tank: TankPort::resolve("tank", real).unwrap_or_else(|e| panic!("{e}")),
-            wrench: WrenchPort::resolve("wrench", real).unwrap_or_else(|e| panic!("{e}")),
-            body_f: vector("body.f"),
-            body_w: vector("body.w"),
-            body_dw: vector("body.dw"),
-            body_euler: vector("body.euler"),
-            body_wrench: WrenchPort::resolve("body.wrench", real).unwrap_or_else(|e| panic!("{e}")),
-            com: vector("liquid.com"),
-            capacity: t.real_vr("tank.capacity"),
-            volume: t.real_vr("liquid.volume"),
-            mass: t.real_vr("liquid.mass"),
-            inertia,
-        }
-    })
+    // Checked when the FMU was packaged (check_ports) and by the tests.
+    PORTS.get_or_init(|| Ports::resolve(&variables::info().variables).expect("checked at build"))
 }
 
 /// Which inputs give the tank's motion (`input.axes`).

@@ -12,6 +12,13 @@ fn committed_fluid_xml_equals_the_generated_one() {
     }
 }
 
+/// Every variable the model reads or writes by name is in the table (the packaging
+/// tool refuses to build the FMU otherwise).
+#[test]
+fn the_model_handles_resolve_from_the_table() {
+    assert_eq!(fluid::model::check_ports(), Ok(()));
+}
+
 #[test]
 fn guid_is_derived_from_the_interface() {
     let info = fluid::variables::info();

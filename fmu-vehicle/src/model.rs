@@ -19,6 +19,7 @@ use fmi2::slave::{
 };
 
 use crate::variables::{self, VEHICLE_SPRING_TANK, VEHICLE_TRUCK};
+pub use ports::check_ports;
 use ports::{invalid, ports};
 use spring_tank::SpringTankRun;
 pub use truck::TruckParts;

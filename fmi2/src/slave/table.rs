@@ -163,34 +163,53 @@ impl VariableTable {
         self.by_name.get(name).map(|&i| &self.entries[i])
     }
 
-    /// The value reference of a Real variable; panics on an unknown name (a programming
-    /// error in the model crate, caught by its tests).
+    /// The value reference of a Real variable; panics on an unknown name (for tests: a
+    /// model resolves its handles with [`VariableTable::find_real`], and its packaging
+    /// tool refuses to build the FMU when one is missing).
     pub fn real_vr(&self, name: &str) -> u32 {
         self.find_real(name).unwrap_or_else(|e| panic!("{e}"))
     }
 
-    /// The value reference of a Real variable, or an error naming the missing one.
-    pub fn find_real(&self, name: &str) -> Result<u32, String> {
-        match self.by_name(name) {
-            Some(e) if e.var.base() == BaseType::Real => Ok(e.vr),
-            _ => Err(format!("no Real variable '{name}' in the table")),
-        }
-    }
-
     /// The value reference of an Integer or Enumeration variable (panics as `real_vr`).
     pub fn integer_vr(&self, name: &str) -> u32 {
-        match self.by_name(name) {
-            Some(e) if e.var.base() == BaseType::Integer => e.vr,
-            _ => panic!("no Integer variable '{name}' in the table"),
-        }
+        self.find_integer(name).unwrap_or_else(|e| panic!("{e}"))
     }
 
     /// The value reference of a Boolean variable (panics as `real_vr`).
     pub fn boolean_vr(&self, name: &str) -> u32 {
+        self.find_boolean(name).unwrap_or_else(|e| panic!("{e}"))
+    }
+
+    /// The value reference of a variable of base type `base`, or an error naming it.
+    fn find(&self, name: &str, base: BaseType) -> Result<u32, String> {
         match self.by_name(name) {
-            Some(e) if e.var.base() == BaseType::Boolean => e.vr,
-            _ => panic!("no Boolean variable '{name}' in the table"),
+            Some(e) if e.var.base() == base => Ok(e.vr),
+            _ => Err(format!("no {base:?} variable '{name}' in the table")),
         }
+    }
+
+    /// The value reference of a Real variable, or an error naming the missing one.
+    pub fn find_real(&self, name: &str) -> Result<u32, String> {
+        self.find(name, BaseType::Real)
+    }
+
+    /// The value reference of an Integer or Enumeration variable, or an error.
+    pub fn find_integer(&self, name: &str) -> Result<u32, String> {
+        self.find(name, BaseType::Integer)
+    }
+
+    /// The value reference of a Boolean variable, or an error.
+    pub fn find_boolean(&self, name: &str) -> Result<u32, String> {
+        self.find(name, BaseType::Boolean)
+    }
+
+    /// The value references of the Real variables `{prefix}[1]` .. `{prefix}[N]`.
+    pub fn find_real_vector<const N: usize>(&self, prefix: &str) -> Result<[u32; N], String> {
+        let mut vrs = [0; N];
+        for (i, vr) in vrs.iter_mut().enumerate() {
+            *vr = self.find_real(&format!("{prefix}[{}]", i + 1))?;
+        }
+        Ok(vrs)
     }
 
     fn scalar_variable(&self, e: &Entry) -> ScalarVariable {

@@ -8,5 +8,10 @@ const TITLE: &str = "fluid.fmu: the tank-fluid body";
 const INTRO: &str = include_str!("../../doc/intro.html");
 
 fn main() -> ExitCode {
+    // A handle the model looks up that its table lacks fails the FMU's build here.
+    if let Err(e) = fluid::model::check_ports() {
+        eprintln!("fluid-fmu: the model's variable handles: {e}");
+        return ExitCode::FAILURE;
+    }
     fmi2::package::tool_main(fluid::variables::info(), TITLE, INTRO)
 }

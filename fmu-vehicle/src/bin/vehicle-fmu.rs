@@ -8,5 +8,10 @@ const TITLE: &str = "vehicle.fmu: the vehicle carrying the tank";
 const INTRO: &str = include_str!("../../doc/intro.html");
 
 fn main() -> ExitCode {
+    // A handle the model looks up that its table lacks fails the FMU's build here.
+    if let Err(e) = vehicle::model::check_ports() {
+        eprintln!("vehicle-fmu: the model's variable handles: {e}");
+        return ExitCode::FAILURE;
+    }
     fmi2::package::tool_main(vehicle::variables::info(), TITLE, INTRO)
 }

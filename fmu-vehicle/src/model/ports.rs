@@ -1,10 +1,11 @@
 //! Value references of the variables the models read and write, resolved once from
-//! the variable table by name.
+//! the variable table by name; [`check_ports`] fails the FMU's build on a name the
+//! table lacks.
 
 use std::sync::OnceLock;
 
 use dynamics::port::{TankPort, WrenchPort};
-use fmi2::slave::ModelError;
+use fmi2::slave::{ModelError, VariableTable};
 
 use crate::variables::{self, TIRE_COUNT};
 
@@ -51,57 +52,62 @@ pub(super) struct Ports {
     pub(super) steering: [u32; 2],
 }
 
-pub(super) fn vector<const N: usize>(prefix: &str) -> [u32; N] {
-    let t = &variables::info().variables;
-    std::array::from_fn(|i| t.real_vr(&format!("{prefix}[{}]", i + 1)))
+impl Ports {
+    /// Every handle from the variable table, or the first name the table lacks.
+    fn resolve(t: &VariableTable) -> Result<Ports, String> {
+        let real = |name: &str| t.find_real(name);
+        Ok(Ports {
+            vehicle: t.find_integer("vehicle")?,
+            mass: real("tank.mass")?,
+            stiffness: t.find_real_vector("spring.stiffness")?,
+            damping: t.find_real_vector("spring.damping")?,
+            amplitude: real("forcing.amplitude")?,
+            frequency: real("forcing.frequency")?,
+            x0: real("tank.x0")?,
+            y0: real("tank.y0")?,
+            z0: real("tank.z0")?,
+            vx0: real("tank.vx0")?,
+            vy0: real("tank.vy0")?,
+            step: real("solver.step")?,
+            rho_inf: real("solver.rho_inf")?,
+            tank: TankPort::resolve("tank", real)?,
+            wrench: WrenchPort::resolve("wrench", real)?,
+            spring: t.find_real_vector("spring.force")?,
+            energy: real("vehicle.energy")?,
+            maneuver: t.find_integer("maneuver")?,
+            speed: real("maneuver.speed")?,
+            start: real("maneuver.start")?,
+            lane_offset: real("lane_change.offset")?,
+            lane_duration: real("lane_change.duration")?,
+            braking_speed: real("braking.speed")?,
+            braking_duration: real("braking.duration")?,
+            curve_radius: real("curve.radius")?,
+            curve_spiral: real("curve.spiral")?,
+            curve_speed: real("curve.speed")?,
+            payload_mass: real("payload.mass")?,
+            payload_inertia: t.find_real_vector("payload.inertia")?,
+            payload_offset: t.find_real_vector("payload.offset")?,
+            tank_position: t.find_real_vector("tank.position")?,
+            tire_normal: t.find_real_vector("tire.normal")?,
+            tire_lateral: t.find_real_vector("tire.lateral")?,
+            tire_longitudinal: t.find_real_vector("tire.longitudinal")?,
+            vehicle_speed: real("vehicle.speed")?,
+            path_error: real("path.error")?,
+            steering: t.find_real_vector("steering.angle")?,
+        })
+    }
+}
+
+/// Checks that every handle the models use is in the variable table: the packaging
+/// tool runs it, so that a misspelt name fails the FMU's build.
+pub fn check_ports() -> Result<(), String> {
+    Ports::resolve(&variables::info().variables).map(|_| ())
 }
 
 pub(super) fn ports() -> &'static Ports {
     static PORTS: OnceLock<Ports> = OnceLock::new();
-    PORTS.get_or_init(|| {
-        let t = &variables::info().variables;
-        Ports {
-            vehicle: t.integer_vr("vehicle"),
-            mass: t.real_vr("tank.mass"),
-            stiffness: vector("spring.stiffness"),
-            damping: vector("spring.damping"),
-            amplitude: t.real_vr("forcing.amplitude"),
-            frequency: t.real_vr("forcing.frequency"),
-            x0: t.real_vr("tank.x0"),
-            y0: t.real_vr("tank.y0"),
-            z0: t.real_vr("tank.z0"),
-            vx0: t.real_vr("tank.vx0"),
-            vy0: t.real_vr("tank.vy0"),
-            step: t.real_vr("solver.step"),
-            rho_inf: t.real_vr("solver.rho_inf"),
-            tank: TankPort::resolve("tank", |name| t.find_real(name))
-                .unwrap_or_else(|e| panic!("{e}")),
-            wrench: WrenchPort::resolve("wrench", |name| t.find_real(name))
-                .unwrap_or_else(|e| panic!("{e}")),
-            spring: vector("spring.force"),
-            energy: t.real_vr("vehicle.energy"),
-            maneuver: t.integer_vr("maneuver"),
-            speed: t.real_vr("maneuver.speed"),
-            start: t.real_vr("maneuver.start"),
-            lane_offset: t.real_vr("lane_change.offset"),
-            lane_duration: t.real_vr("lane_change.duration"),
-            braking_speed: t.real_vr("braking.speed"),
-            braking_duration: t.real_vr("braking.duration"),
-            curve_radius: t.real_vr("curve.radius"),
-            curve_spiral: t.real_vr("curve.spiral"),
-            curve_speed: t.real_vr("curve.speed"),
-            payload_mass: t.real_vr("payload.mass"),
-            payload_inertia: vector("payload.inertia"),
-            payload_offset: vector("payload.offset"),
-            tank_position: vector("tank.position"),
-            tire_normal: vector("tire.normal"),
-            tire_lateral: vector("tire.lateral"),
-            tire_longitudinal: vector("tire.longitudinal"),
-            vehicle_speed: t.real_vr("vehicle.speed"),
-            path_error: t.real_vr("path.error"),
-            steering: vector("steering.angle"),
-        }
-    })
+    // Checked when the FMU was packaged (check_ports) and by the tests.
+    PORTS.get_or_init(|| Ports::resolve(&variables::info().variables).expect("checked at build"))
 }
 
 /// A parameter or input the model cannot take.
