@@ -203,7 +203,7 @@ impl LiquidBody {
         // leaves the walls to the fixed coordinates.
         let tank =
             contact.as_ref().filter(|c| c.law().params.stiffness > 0.0).map(|c| &c.law().tank);
-        let penalties = QuadraticPenalty::new(&mesh, &passes[0].quadratures, &params, tank);
+        let penalties = QuadraticPenalty::new(&mesh, &passes[0].quadratures, &params, tank)?;
         let max_points = passes
             .iter()
             .flat_map(|p| p.quadratures.iter())

@@ -18,6 +18,10 @@ pub enum LiquidError {
     /// the viscous stress (which needs J⁻¹) is undefined. The integrator rejects the step.
     #[error("element {element} inverted at point {point}: det J = {det}")]
     InvertedElement { element: usize, point: usize, det: f64 },
+    /// An element's reference configuration the stabilizing penalties cannot be built
+    /// on (`what` says why): a mesh that degenerates there.
+    #[error("element {element} of the mesh is degenerate: {what}")]
+    DegenerateElement { element: usize, what: &'static str },
     /// A state or input vector of the wrong length.
     #[error("{what} has {got} entries, expected {expected}")]
     Length { what: &'static str, got: usize, expected: usize },

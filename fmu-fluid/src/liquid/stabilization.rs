@@ -40,6 +40,7 @@ use faer::Mat;
 use nalgebra::{Matrix3, SMatrix, Vector3};
 
 use super::contact::geometry::{walls_at, WallFrame};
+use super::error::LiquidError;
 use super::mesh::Mesh;
 use super::params::LiquidParams;
 use super::rotation::irrotationality_matrix;
@@ -74,11 +75,11 @@ impl QuadraticPenalty {
         quadratures: &[ElementQuadrature],
         params: &LiquidParams,
         tank: Option<&TankShape>,
-    ) -> Option<QuadraticPenalty> {
+    ) -> Result<Option<QuadraticPenalty>, LiquidError> {
         let moduli =
             [params.rotation_penalty, params.node_rotation_penalty, params.hourglass_penalty];
         if moduli.iter().all(|&k| k == 0.0) {
-            return None;
+            return Ok(None);
         }
         let reference: Vec<ElementCoordinates> = (0..mesh.element_count())
             .map(|el| {
@@ -105,16 +106,18 @@ impl QuadraticPenalty {
                 continue;
             }
             let q = &quadratures[class];
+            let degenerate = |what| LiquidError::DegenerateElement { element: el, what };
             let [k_r, k_n, k_h] = moduli;
             let mut k = Mat::zeros(COORDINATE_COUNT, COORDINATE_COUNT);
             if k_r != 0.0 {
                 k += irrotationality_matrix(q) * faer::Scale(k_r);
             }
             if k_n != 0.0 {
-                k += node_rotation_matrix(q, e_o, &node_walls) * faer::Scale(k_n);
+                k += node_rotation_matrix(q, e_o, &node_walls).map_err(degenerate)?
+                    * faer::Scale(k_n);
             }
             if k_h != 0.0 {
-                k += hourglass_matrix(q, e_o) * faer::Scale(k_h);
+                k += hourglass_matrix(q, e_o).map_err(degenerate)? * faer::Scale(k_h);
             }
             matrices.push(k);
             matrix_of.push(matrices.len() - 1);
@@ -122,7 +125,7 @@ impl QuadraticPenalty {
                 class_matrix[class] = Some(matrices.len() - 1);
             }
         }
-        Some(QuadraticPenalty { matrices, matrix_of, reference })
+        Ok(Some(QuadraticPenalty { matrices, matrix_of, reference }))
     }
 
     /// Subtracts the force K_el (e − e_o) of element `el` from `q`.
@@ -164,17 +167,22 @@ fn add_gram(r: &mut Mat<f64>, weight: f64, rows: &[Row]) {
     }
 }
 
+/// What makes an element's reference unusable for a penalty.
+const NO_VOLUME: &str = "its reference nodes span no volume";
+const FLAT_GRADIENTS: &str = "a node's reference gradients do not span a plane";
+
+/// One 3-vector per node of an element.
+type NodeVectors = [Vector3<f64>; NODE_COUNT];
+
 /// The reference node positions X_k of an element and b_k = ∂N_k/∂X at its centre (N
 /// the trilinear functions over those positions).
-fn centre_gradients(
-    e_o: &ElementCoordinates,
-) -> ([Vector3<f64>; NODE_COUNT], [Vector3<f64>; NODE_COUNT]) {
+fn centre_gradients(e_o: &ElementCoordinates) -> Result<(NodeVectors, NodeVectors), &'static str> {
     let positions = std::array::from_fn(|k| slot(e_o, k, 0));
     let dn: [Vector3<f64>; NODE_COUNT] =
         std::array::from_fn(|k| Vector3::from(NODE_PARENT_COORDINATES[k]) / 8.0);
     let dx: Matrix3<f64> = (0..NODE_COUNT).map(|k| positions[k] * dn[k].transpose()).sum();
-    let dx_inv_t = dx.try_inverse().expect("a mesh element has volume").transpose();
-    (positions, dn.map(|g| dx_inv_t * g))
+    let dx_inv_t = dx.try_inverse().ok_or(NO_VOLUME)?.transpose();
+    Ok((positions, dn.map(|g| dx_inv_t * g)))
 }
 
 /// The vector in slot `s` (0 position, 1–3 gradients) of node `k`.
@@ -194,12 +202,12 @@ fn node_rotation_matrix(
     quadrature: &ElementQuadrature,
     e_o: &ElementCoordinates,
     walls: &[&[WallFrame]; NODE_COUNT],
-) -> Mat<f64> {
-    let (_, b) = centre_gradients(e_o);
+) -> Result<Mat<f64>, &'static str> {
+    let (_, b) = centre_gradients(e_o)?;
     let centre = centre_rotation_rows(&b);
     let mut r = Mat::zeros(COORDINATE_COUNT, COORDINATE_COUNT);
     for (node, node_walls) in walls.iter().enumerate() {
-        let theta = gradient_rotation_rows(e_o, node);
+        let theta = gradient_rotation_rows(e_o, node)?;
         let spin = difference(&theta, &centre);
         // Each wall fixes the two components of θ across its normal to its turn
         // n × (W u); the spin about a lone wall's normal (all of θ off the walls)
@@ -218,19 +226,18 @@ fn node_rotation_matrix(
         }
         add_gram(&mut r, 2.0 * volume(quadrature) / NODE_COUNT as f64, &rows);
     }
-    r
+    Ok(r)
 }
 
 /// θ of node `node` as rows: θ = P vec(J − J_o), P = (AᵀA)⁻¹Aᵀ, A = −[J̃_o1; J̃_o2;
 /// J̃_o3] (θ × J = −J̃ θ), the least-squares rotation of its gradients.
-fn gradient_rotation_rows(e_o: &ElementCoordinates, node: usize) -> [Row; 3] {
+fn gradient_rotation_rows(e_o: &ElementCoordinates, node: usize) -> Result<[Row; 3], &'static str> {
     let mut a = SMatrix::<f64, 9, 3>::zeros();
     for c in 0..3 {
         a.fixed_view_mut::<3, 3>(3 * c, 0).copy_from(&(-slot(e_o, node, c + 1).cross_matrix()));
     }
-    let p =
-        (a.transpose() * a).try_inverse().expect("a node's gradients span a plane") * a.transpose();
-    std::array::from_fn(|d| {
+    let p = (a.transpose() * a).try_inverse().ok_or(FLAT_GRADIENTS)? * a.transpose();
+    Ok(std::array::from_fn(|d| {
         let mut row = [0.0; COORDINATE_COUNT];
         for g in 0..3 {
             for i in 0..3 {
@@ -238,7 +245,7 @@ fn gradient_rotation_rows(e_o: &ElementCoordinates, node: usize) -> [Row; 3] {
             }
         }
         row
-    })
+    }))
 }
 
 /// w_c as rows: w_c,d = ½ (F_nm − F_mn), (d, m, n) cyclic, F_c = Σ_k x_k ⊗ b_k.
@@ -275,8 +282,11 @@ fn times<const R: usize>(m: &SMatrix<f64, R, 3>, a: &[Row; 3]) -> [Row; R] {
 }
 
 /// K of ½ V^{1/3} Σ_α Σ_i (Σ_k γ_αk x_k,i)² (module doc).
-fn hourglass_matrix(quadrature: &ElementQuadrature, e_o: &ElementCoordinates) -> Mat<f64> {
-    let (positions, b) = centre_gradients(e_o);
+fn hourglass_matrix(
+    quadrature: &ElementQuadrature,
+    e_o: &ElementCoordinates,
+) -> Result<Mat<f64>, &'static str> {
+    let (positions, b) = centre_gradients(e_o)?;
     let sign = |k: usize, a: usize| NODE_PARENT_COORDINATES[k][a];
     let patterns: [[f64; NODE_COUNT]; 4] = [
         std::array::from_fn(|k| sign(k, 0) * sign(k, 1)),
@@ -297,7 +307,7 @@ fn hourglass_matrix(quadrature: &ElementQuadrature, e_o: &ElementCoordinates) ->
     }
     let mut r = Mat::zeros(COORDINATE_COUNT, COORDINATE_COUNT);
     add_gram(&mut r, volume(quadrature).cbrt(), &rows);
-    r
+    Ok(r)
 }
 
 #[cfg(test)]

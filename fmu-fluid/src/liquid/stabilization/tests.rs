@@ -65,8 +65,8 @@ fn elements() -> Vec<(ElementCoordinates, ElementQuadrature)> {
 fn both_penalties_vanish_for_rigid_motions() {
     let no_walls = [&[][..]; NODE_COUNT];
     for (e_o, q) in elements() {
-        let node = node_rotation_matrix(&q, &e_o, &no_walls);
-        let hourglass = hourglass_matrix(&q, &e_o);
+        let node = node_rotation_matrix(&q, &e_o, &no_walls).unwrap();
+        let hourglass = hourglass_matrix(&q, &e_o).unwrap();
         let shift = Vector3::new(0.3, -0.2, 0.1);
         let translated = mapped(&e_o, |x| x + shift, Matrix3::identity()) - e_o;
         // A small turn (the linear penalties are exact for the infinitesimal one) and a
@@ -89,7 +89,7 @@ fn both_penalties_vanish_for_rigid_motions() {
 #[test]
 fn the_hourglass_penalty_vanishes_for_linear_fields_and_not_for_an_hourglass() {
     for (e_o, q) in elements() {
-        let k = hourglass_matrix(&q, &e_o);
+        let k = hourglass_matrix(&q, &e_o).unwrap();
         let a = Matrix3::new(0.1, 0.02, -0.03, 0.04, -0.05, 0.06, 0.07, 0.08, 0.02);
         let linear = mapped(&e_o, |x| x + a * x, Matrix3::identity() + a) - e_o;
         let u = relative_energy(&k, &linear);
@@ -108,7 +108,7 @@ fn the_hourglass_penalty_vanishes_for_linear_fields_and_not_for_an_hourglass() {
 fn the_node_rotation_penalty_holds_one_node_turning_alone() {
     let no_walls = [&[][..]; NODE_COUNT];
     for (e_o, q) in elements() {
-        let k = node_rotation_matrix(&q, &e_o, &no_walls);
+        let k = node_rotation_matrix(&q, &e_o, &no_walls).unwrap();
         // Node 0's gradients turned by 1 mrad about z, nothing else: V/8 |skew|² k/2.
         let turn = Vector3::new(0.0, 0.0, 1e-3).cross_matrix();
         let mut d = ElementCoordinates::zeros();
@@ -140,7 +140,7 @@ fn a_node_sliding_along_a_curved_wall_turns_with_it_unpenalized() {
     let (e_o, q) = elements().swap_remove(1);
     let mut node_walls = [&[][..]; NODE_COUNT];
     node_walls[0] = walls.as_slice();
-    let k = node_rotation_matrix(&q, &e_o, &node_walls);
+    let k = node_rotation_matrix(&q, &e_o, &node_walls).unwrap();
     // Slide 1 mm along +y at the bottom: the normal turns about x by s / R.
     let slide = 1e-3;
     let mut d = ElementCoordinates::zeros();
@@ -154,7 +154,7 @@ fn a_node_sliding_along_a_curved_wall_turns_with_it_unpenalized() {
     // What is left is the element's own turn w_c from the one node's slide, ΔF_c =
     // s ŷ ⊗ b_0, so w_c = ½ s (−b_0,z, 0, b_0,x): all of it at the seven nodes off the
     // wall, its spin about the wall's normal −ẑ at node 0.
-    let (_, b) = centre_gradients(&e_o);
+    let (_, b) = centre_gradients(&e_o).unwrap();
     let w_c_squared = 0.25 * slide * slide * (b[0][0].powi(2) + b[0][2].powi(2));
     let spin_squared = 0.25 * slide * slide * b[0][0].powi(2);
     let residual = 0.5 * 2.0 * volume(&q) / 8.0 * (7.0 * w_c_squared + spin_squared);
@@ -176,7 +176,7 @@ fn a_wall_element_turning_about_the_tank_axis_is_unpenalized() {
         (0..NODE_COUNT).map(|k| walls_at(&shape, &slot(&e_o, k, 0), ON_WALL)).collect();
     assert!(walls.iter().filter(|w| !w.is_empty()).count() >= 2);
     let node_walls: [&[WallFrame]; NODE_COUNT] = std::array::from_fn(|k| walls[k].as_slice());
-    let k = node_rotation_matrix(&q, &e_o, &node_walls);
+    let k = node_rotation_matrix(&q, &e_o, &node_walls).unwrap();
     let turn = Vector3::new(1e-3, 0.0, 0.0).cross_matrix();
     let about = |axis: Vector3<f64>| {
         mapped(&e_o, |x| x + turn * (x - axis), Matrix3::identity() + turn) - e_o
@@ -186,4 +186,30 @@ fn a_wall_element_turning_about_the_tank_axis_is_unpenalized() {
     eprintln!("on the axis {on_axis:e}, off it {off_axis:e}");
     assert!(on_axis < 1e-16, "{on_axis:e}");
     assert!(off_axis > 1.2e-3, "{off_axis:e}");
+}
+
+/// An element whose reference has no volume (its nodes in a plane), or whose node's
+/// gradients are parallel, is refused with the reason, which
+/// [`QuadraticPenalty::new`] gives with the element's number; it was an `expect`.
+#[test]
+fn degenerate_references_are_errors_not_panics() {
+    let no_walls = [&[][..]; NODE_COUNT];
+    let (e_o, q) = elements().remove(1);
+    let mut flat = e_o;
+    for k in 0..NODE_COUNT {
+        flat[3 * shape_index(k, 0) + 2] = 0.0;
+    }
+    assert_eq!(hourglass_matrix(&q, &flat).unwrap_err(), NO_VOLUME);
+    assert_eq!(node_rotation_matrix(&q, &flat, &no_walls).unwrap_err(), NO_VOLUME);
+    let mut parallel = e_o;
+    for s in 1..4 {
+        let at = 3 * shape_index(0, s);
+        parallel.as_mut_slice()[at..at + 3].copy_from_slice(&[1.0, 0.0, 0.0]);
+    }
+    assert_eq!(node_rotation_matrix(&q, &parallel, &no_walls).unwrap_err(), FLAT_GRADIENTS);
+    let e = LiquidError::DegenerateElement { element: 3, what: NO_VOLUME };
+    assert_eq!(
+        e.to_string(),
+        "element 3 of the mesh is degenerate: its reference nodes span no volume"
+    );
 }
