@@ -2,6 +2,8 @@
 //!
 //! - [`tank`]: tank shapes and the exact mass properties of the liquid at a fill level.
 //! - [`rigid`]: the rigid fidelity, the liquid frozen in the tank.
+//! - [`quasi_static`]: the liquid whose free surface stays normal to the effective
+//!   gravity; [`pendulum`]: that surface reached through the first sloshing modes.
 //! - [`variables`]: the variable table of fluid.fmu (ports of DESIGN.md).
 //! - [`model`]: the model behind the FMI layer; with the `export` feature the crate's
 //!   cdylib is fluid.fmu's binary.
@@ -13,7 +15,9 @@ pub mod body_axes;
 pub mod liquid;
 pub mod mesh_defaults;
 pub mod model;
+pub mod pendulum;
 pub mod quadrature;
+pub mod quasi_static;
 pub mod rigid;
 pub mod tank;
 pub mod variables;

@@ -21,4 +21,9 @@ pub enum GeometryError {
     /// Gravity's magnitude \[m/s²\] is zero, negative or not finite.
     #[error("gravity must be positive and finite, got {0} m/s^2")]
     InvalidGravity(f64),
+    /// A plane whose normal is not a unit vector or whose offset is not finite.
+    #[error(
+        "a plane needs a unit normal and a finite offset, got |n| = {normal_norm}, d = {offset}"
+    )]
+    InvalidPlane { normal_norm: f64, offset: f64 },
 }
