@@ -138,13 +138,15 @@ fn coupled_run_converges_to_the_monolithic_one() {
     let order = |a: f64, b: f64| (a / b).log2();
     println!("observed order of the tire normal force {:.2}", order(errors[0].0, errors[1].0));
     // At H = h (5 ms) the two solve the same discrete equations: they agree to the
-    // coupling and Newton tolerances. Larger macro steps approximate the inputs over
-    // the window (linear input derivatives): the normal force's error falls as H^2.5
-    // (6.5e-4, 1.1e-4); the lateral wrench, still small 0.35 s into the maneuver,
-    // stays within 1.8 % of its peak.
+    // coupling and Newton tolerances (4.0e-10, 5.4e-8). Larger macro steps approximate
+    // the inputs over the window (linear input derivatives): the normal force's error
+    // falls as H^3 (7.07e-4, 8.87e-5); the lateral wrench, still small 0.35 s into the
+    // maneuver, stays within 2.7 % of its peak (2.47e-2, 2.63e-2). With the thesis's
+    // wall friction (before issue 19) these were 6.5e-4, 1.1e-4 and 1.8 %: the sliding
+    // liquid answers the window's input approximation more freely.
     assert!(errors[2].0 < 1e-9 && errors[2].1 < 1e-7, "H = h: {:?}", errors[2]);
-    assert!(errors[0].0 < 7e-4 && errors[1].0 < 1.2e-4, "{errors:?}");
-    assert!(errors[0].1 < 0.015 && errors[1].1 < 0.018, "{errors:?}");
+    assert!(errors[0].0 < 7.5e-4 && errors[1].0 < 1e-4, "{errors:?}");
+    assert!(errors[0].1 < 0.025 && errors[1].1 < 0.027, "{errors:?}");
 }
 
 #[test]
