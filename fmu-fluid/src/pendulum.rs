@@ -162,30 +162,45 @@ impl PendulumLiquid {
     }
 
     /// Advances the oscillators by `dt` \[s\] with the tank's motion held at `motion`
-    /// under gravity `g` (world), by classical Runge–Kutta, the effective gravity taken
-    /// at the com of the step's start.
+    /// under gravity `g` (world).
     pub fn step(
         &mut self,
         g: &Vector3<f64>,
         motion: &TankMotion<f64>,
         dt: f64,
     ) -> Result<(), GeometryError> {
-        let effective = self.effective_gravity_tank(g, motion);
-        let (target, strength) = (surface_angles(&-effective), effective.norm() / self.gravity);
-        let fastest = self.modes.omega.amax() * strength.sqrt();
+        self.advance(g, |_| *motion, dt)
+    }
+
+    /// Advances the oscillators by `dt` \[s\] with the tank moving as `motion_at(τ)`,
+    /// τ ∈ [0, dt], under gravity `g` (world), by classical Runge–Kutta; the effective
+    /// gravity at each stage is taken at the com of the step's start.
+    pub fn advance(
+        &mut self,
+        g: &Vector3<f64>,
+        motion_at: impl Fn(f64) -> TankMotion<f64>,
+        dt: f64,
+    ) -> Result<(), GeometryError> {
+        let pull = |tau: f64| {
+            let effective = self.effective_gravity_tank(g, &motion_at(tau));
+            (surface_angles(&-effective), effective.norm() / self.gravity)
+        };
+        let strongest = pull(0.0).1.max(pull(dt).1);
+        let fastest = self.modes.omega.amax() * strongest.sqrt();
         let substeps =
             (dt * fastest * STEPS_PER_PERIOD / std::f64::consts::TAU).ceil().max(1.0) as usize;
         let h = dt / substeps as f64;
-        let derivative = |s: &PendulumState| PendulumState {
-            angle: s.rate,
-            rate: self.swing(s, &target, strength),
+        let derivative = |s: &PendulumState, tau: f64| {
+            let (target, strength) = pull(tau);
+            PendulumState { angle: s.rate, rate: self.swing(s, &target, strength) }
         };
         let mut s = self.state;
-        for _ in 0..substeps {
-            let k1 = derivative(&s);
-            let k2 = derivative(&s.plus(&k1, 0.5 * h));
-            let k3 = derivative(&s.plus(&k2, 0.5 * h));
-            let k4 = derivative(&s.plus(&k3, h));
+        for i in 0..substeps {
+            let tau = i as f64 * h;
+            let k1 = derivative(&s, tau);
+            let k2 = derivative(&s.plus(&k1, 0.5 * h), tau + 0.5 * h);
+            let k3 = derivative(&s.plus(&k2, 0.5 * h), tau + 0.5 * h);
+            let k4 = derivative(&s.plus(&k3, h), tau + h);
             s.angle += (k1.angle + 2.0 * (k2.angle + k3.angle) + k4.angle) * (h / 6.0);
             s.rate += (k1.rate + 2.0 * (k2.rate + k3.rate) + k4.rate) * (h / 6.0);
         }
@@ -281,7 +296,7 @@ impl PendulumLiquid {
     ) -> Result<(MassProperties, [Vector3<f64>; 2]), GeometryError> {
         let normal = surface_normal(angle);
         let guess = Some(self.surface.offset);
-        let (plane, LiquidBelow { properties, surface }) =
+        let (plane, LiquidBelow { properties, surface, .. }) =
             self.shape.level_liquid(&normal, self.volume, guess, self.density)?;
         self.surface = plane;
         let (phi, theta) = (angle.x, angle.y);

@@ -156,3 +156,52 @@ fn a_large_swing_stays_bounded_and_keeps_its_volume() {
         assert!((liquid.properties().volume / volume - 1.0).abs() < 1e-12);
     }
 }
+
+#[test]
+fn directional_derivatives_hold_the_state() {
+    // The wrench's derivative in the tank's acceleration and rotation, the surface
+    // swinging: dual numbers against central differences (step 1e-5) of the wrench
+    // with the state held. Reached: 2e-10 of the largest entry.
+    use num_dual::Dual64;
+    let mut liquid = truck_liquid(0.5, None);
+    liquid
+        .set_state(PendulumState { angle: Vector2::new(0.2, -0.1), rate: Vector2::new(0.3, 0.1) })
+        .unwrap();
+    let q = [0.99, 0.05, 0.1, 0.0];
+    let base = TankMotion {
+        q,
+        a: Vector3::new(-2.0, 1.5, 0.3),
+        w: Vector3::new(0.1, 0.05, 0.4),
+        dw: Vector3::new(0.2, -0.1, 0.3),
+    };
+    let direction = Vector3::new(0.3, -0.7, 0.2);
+    for which in 0..3 {
+        let seed = |k: usize| if k == which { direction } else { Vector3::zeros() };
+        let dual = |v: Vector3<f64>, s: Vector3<f64>| v.zip_map(&s, Dual64::new);
+        let seeded = TankMotion {
+            q: q.map(Dual64::from),
+            a: dual(base.a, seed(0)),
+            w: dual(base.w, seed(1)),
+            dw: dual(base.dw, seed(2)),
+        };
+        let exact = liquid.wrench(&gravity(), &seeded);
+        let at = |t: f64| {
+            let moved = TankMotion {
+                q,
+                a: base.a + seed(0) * t,
+                w: base.w + seed(1) * t,
+                dw: base.dw + seed(2) * t,
+            };
+            liquid.wrench(&gravity(), &moved)
+        };
+        let h = 1e-5;
+        let (plus, minus) = (at(h), at(-h));
+        let force = (plus.force - minus.force) / (2.0 * h);
+        let torque = (plus.torque - minus.torque) / (2.0 * h);
+        let scale = force.amax().max(torque.amax());
+        let error = (exact.force.map(|x| x.eps) - force)
+            .amax()
+            .max((exact.torque.map(|x| x.eps) - torque).amax());
+        assert!(error < 5e-10 * scale, "seed {which}: {error} of {scale}");
+    }
+}

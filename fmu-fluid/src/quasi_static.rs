@@ -13,15 +13,20 @@
 //! com's effective gravity is its first-order approximation. c depends on the surface,
 //! so the two are found by a fixed-point iteration started from the last com.
 
-use nalgebra::Vector3;
+use nalgebra::{RealField, Vector3};
+use num_dual::DualNum;
 
-use crate::rigid::{rotation, wrench, TankMotion, Wrench};
-use crate::tank::{GeometryError, MassProperties, Plane, TankShape};
+use crate::rigid::{lift, rotation, wrench, wrench_of_body, TankMotion, Wrench};
+use crate::tank::{GeometryError, LiquidBelow, MassProperties, Plane, TankShape};
 
-/// Fixed-point passes between the com and the surface. The com moves by a fraction
-/// |w|²·c/g of itself per pass (for the truck at 0.5 rad/s yaw, 2.5 % per pass), so
-/// three passes leave ~1e-5 of the rotational part; a pure translation needs one.
-const COM_PASSES: usize = 3;
+/// Fixed-point passes between the com and the surface: the com's error shrinks by a
+/// factor ~|w|²·c/g per pass (2.5 % for the truck at 0.5 rad/s yaw), so the passes
+/// stop when the com moves less than `COM_TOLERANCE`, at most this many; a pure
+/// translation needs one.
+const COM_PASSES: usize = 12;
+
+/// \[m\]: the com's fixed point is converged when a pass moves it less than this.
+const COM_TOLERANCE: f64 = 1e-13;
 
 /// The liquid of a tank whose free surface stays normal to the effective gravity.
 #[derive(Clone, Debug)]
@@ -31,8 +36,8 @@ pub struct QuasiStaticLiquid {
     density: f64,
     /// The last surface found: a warm start for the next.
     surface: Plane,
-    /// Mass properties under that surface (tank frame).
-    properties: MassProperties,
+    /// The liquid under that surface (tank frame) and the surface's moments.
+    liquid: LiquidBelow,
 }
 
 impl QuasiStaticLiquid {
@@ -45,14 +50,13 @@ impl QuasiStaticLiquid {
         gravity_tank: &Vector3<f64>,
     ) -> Result<Self, GeometryError> {
         let volume = shape.liquid(fill, density)?.volume;
-        let surface = shape.level_plane(&-gravity_tank, volume, None)?;
-        let properties = shape.liquid_below(&surface, density)?;
-        Ok(Self { shape, volume, density, surface, properties })
+        let (surface, liquid) = shape.level_liquid(&-gravity_tank, volume, None, density)?;
+        Ok(Self { shape, volume, density, surface, liquid })
     }
 
     /// The mass properties (tank frame) at the last surface.
     pub fn properties(&self) -> &MassProperties {
-        &self.properties
+        &self.liquid.properties
     }
 
     /// The free surface found last (tank frame).
@@ -72,11 +76,50 @@ impl QuasiStaticLiquid {
         // Without rotation the effective gravity is the same at every point: one pass.
         let passes = if w == Vector3::zeros() && dw == Vector3::zeros() { 1 } else { COM_PASSES };
         for _ in 0..passes {
-            let c = rot * self.properties.com;
+            let before = self.liquid.properties.com;
+            let c = rot * before;
             let effective = g - motion.a - dw.cross(&c) - w.cross(&w.cross(&c));
             self.level(&(rot.transpose() * effective))?;
+            if (self.liquid.properties.com - before).amax() < COM_TOLERANCE {
+                break;
+            }
         }
-        Ok(wrench(&self.properties, g, motion))
+        Ok(wrench(&self.liquid.properties, g, motion))
+    }
+
+    /// The wrench for `motion` in a dual-number scalar, the surface levelled at its
+    /// real part: the com and the inertia follow the motion's derivatives through the
+    /// surface's turn n − n₀ ([`LiquidBelow::com_turn`], [`LiquidBelow::inertia_turn`]),
+    /// exact to first order: the directional derivatives. (Second-order output
+    /// derivatives miss the surface's curvature in n.)
+    pub fn wrench_along<T: DualNum<Primitive = f64> + RealField + Copy>(
+        &self,
+        g: &Vector3<f64>,
+        motion: &TankMotion<T>,
+    ) -> Result<Wrench<T>, GeometryError> {
+        let real = TankMotion {
+            q: motion.q.map(|x| x.re()),
+            w: motion.w.map(|x| x.re()),
+            a: motion.a.map(|x| x.re()),
+            dw: motion.dw.map(|x| x.re()),
+        };
+        let mut levelled = self.clone();
+        levelled.wrench(g, &real)?;
+        let below = &levelled.liquid;
+        let (c0, n0) = (lift::<T>(&below.properties.com), lift::<T>(&levelled.surface.normal));
+        let rot = rotation(&motion.q);
+        let (w, dw) = (motion.w, motion.dw);
+        let (mut com, mut turn) = (c0, Vector3::zeros());
+        for _ in 0..COM_PASSES {
+            let c = rot * com;
+            let effective =
+                rot.transpose() * (lift::<T>(g) - motion.a - dw.cross(&c) - w.cross(&w.cross(&c)));
+            turn = -effective / effective.norm() - n0;
+            com = c0 + below.com_turn(&turn);
+        }
+        let inertia = below.properties.inertia.map(|x| T::from_f64(x).expect("f64 converts"))
+            + below.inertia_turn(&turn);
+        Ok(wrench_of_body(below.properties.mass, &com, &inertia, g, motion))
     }
 
     /// Moves the surface normal to `gravity_tank` (tank axes), holding the volume.
@@ -84,7 +127,7 @@ impl QuasiStaticLiquid {
         let up = -gravity_tank;
         let guess = Some(self.surface.offset);
         let (plane, liquid) = self.shape.level_liquid(&up, self.volume, guess, self.density)?;
-        (self.surface, self.properties) = (plane, liquid.properties);
+        (self.surface, self.liquid) = (plane, liquid);
         Ok(())
     }
 }
@@ -136,5 +179,68 @@ mod tests {
         let rigid = wrench(&shape.liquid(0.5, 1000.0).unwrap(), &gravity, &level_motion(a));
         // The rigid liquid's resultant passes below the axis, by |c_z| of it.
         assert!(rigid.torque.x.abs() > 1e3);
+    }
+
+    /// The wrench's derivative along `seed` (a, w, dw components) by dual numbers and
+    /// by central differences of the levelled wrench (step 1e-5).
+    fn derivatives(motion: TankMotion<f64>, seed: [Vector3<f64>; 3]) -> (Wrench<f64>, Wrench<f64>) {
+        use num_dual::Dual64;
+        let shape = TankShape::rail_car();
+        let gravity = Vector3::new(0.0, 0.0, -G);
+        let liquid = QuasiStaticLiquid::new(shape, 0.6, 1000.0, &gravity).unwrap();
+        let dual = |v: Vector3<f64>, s: Vector3<f64>| v.zip_map(&s, Dual64::new);
+        let seeded = TankMotion {
+            q: motion.q.map(Dual64::from),
+            a: dual(motion.a, seed[0]),
+            w: dual(motion.w, seed[1]),
+            dw: dual(motion.dw, seed[2]),
+        };
+        let exact = liquid.wrench_along(&gravity, &seeded).unwrap();
+        let h = 1e-5;
+        let at = |t: f64| {
+            let moved = TankMotion {
+                q: motion.q,
+                a: motion.a + seed[0] * t,
+                w: motion.w + seed[1] * t,
+                dw: motion.dw + seed[2] * t,
+            };
+            liquid.clone().wrench(&gravity, &moved).unwrap()
+        };
+        let (plus, minus) = (at(h), at(-h));
+        let difference = Wrench {
+            force: (plus.force - minus.force) / (2.0 * h),
+            torque: (plus.torque - minus.torque) / (2.0 * h),
+        };
+        let derivative =
+            Wrench { force: exact.force.map(|x| x.eps), torque: exact.torque.map(|x| x.eps) };
+        (derivative, difference)
+    }
+
+    #[test]
+    fn directional_derivatives_follow_the_surface() {
+        // Seeds on a, w and dw of a tilted, accelerating and spinning rail car tank,
+        // 60 % full: the dual-number derivative (the com's and the inertia's turn with
+        // the surface) against central differences of the levelled wrench, whose own
+        // error is ~1e-10. Reached: 3.8e-10 of the largest entry.
+        let q = [0.99, 0.05, 0.1, 0.0];
+        let a = Vector3::new(-2.0, 1.5, 0.3);
+        let direction = Vector3::new(0.3, -0.7, 0.2);
+        let still = TankMotion { q, a, w: Vector3::zeros(), dw: Vector3::zeros() };
+        let spun =
+            TankMotion { q, a, w: Vector3::new(0.1, 0.05, 0.4), dw: Vector3::new(0.2, -0.1, 0.3) };
+        let cases = [
+            (still, [direction, Vector3::zeros(), Vector3::zeros()]),
+            (spun, [direction, Vector3::zeros(), Vector3::zeros()]),
+            (spun, [Vector3::zeros(), direction, Vector3::zeros()]),
+            (spun, [Vector3::zeros(), Vector3::zeros(), direction]),
+        ];
+        for (motion, seed) in cases {
+            let (exact, difference) = derivatives(motion, seed);
+            let scale = difference.force.amax().max(difference.torque.amax());
+            let error = (exact.force - difference.force)
+                .amax()
+                .max((exact.torque - difference.torque).amax());
+            assert!(error < 5e-10 * scale, "{seed:?}: {exact:?} against {difference:?}");
+        }
     }
 }

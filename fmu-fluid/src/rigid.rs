@@ -36,7 +36,7 @@ pub struct Wrench<T: RealField + Copy> {
     pub torque: Vector3<T>,
 }
 
-fn lift<T: RealField + Copy>(v: &Vector3<f64>) -> Vector3<T> {
+pub(crate) fn lift<T: RealField + Copy>(v: &Vector3<f64>) -> Vector3<T> {
     v.map(|x| T::from_f64(x).expect("f64 converts"))
 }
 
@@ -54,10 +54,24 @@ pub fn wrench<T: RealField + Copy>(
     g: &Vector3<f64>,
     motion: &TankMotion<T>,
 ) -> Wrench<T> {
-    let m = T::from_f64(liquid.mass).expect("f64 converts");
+    let inertia = liquid.inertia.map(|x| T::from_f64(x).expect("f64 converts"));
+    wrench_of_body(liquid.mass, &lift::<T>(&liquid.com), &inertia, g, motion)
+}
+
+/// As [`wrench`] for a body of `mass` whose centre of mass `com` and inertia about it
+/// `inertia` (tank frame) are in the motion's scalar: a liquid whose shape follows the
+/// motion (the quasi-static one) carries their derivatives through.
+pub fn wrench_of_body<T: RealField + Copy>(
+    mass: f64,
+    com: &Vector3<T>,
+    inertia: &Matrix3<T>,
+    g: &Vector3<f64>,
+    motion: &TankMotion<T>,
+) -> Wrench<T> {
+    let m = T::from_f64(mass).expect("f64 converts");
     let rot = rotation(&motion.q);
-    let c = rot * lift::<T>(&liquid.com);
-    let j = rot * liquid.inertia.map(|x| T::from_f64(x).expect("f64 converts")) * rot.transpose();
+    let c = rot * com;
+    let j = rot * inertia * rot.transpose();
     let (w, dw) = (motion.w, motion.dw);
     let a_c = motion.a + dw.cross(&c) + w.cross(&w.cross(&c));
     let force = (lift::<T>(g) - a_c) * m;

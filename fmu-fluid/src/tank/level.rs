@@ -14,7 +14,7 @@
 //! turns the segment's (r − c)^{3/2} onset into an analytic integrand, so that the
 //! error falls exponentially as for the horizontal surface.
 
-use nalgebra::{Matrix3, SVector, Vector2, Vector3};
+use nalgebra::{Matrix3, RealField, SVector, Vector2, Vector3};
 
 use super::{GeometryError, MassProperties, TankShape, DEFAULT_QUADRATURE_POINTS};
 use crate::quadrature::integrate;
@@ -31,8 +31,23 @@ pub struct Plane {
 
 /// Volume moments of the liquid about the tank centre: V, ∫p, and ∫p pᵀ (the six
 /// entries xx, yy, zz, xy, xz, yz); then the same ten moments of the free surface's
-/// area (A, ∫p dA, ∫p pᵀ dA).
-type Moments = SVector<f64, 20>;
+/// area (A, ∫p dA, ∫p pᵀ dA); then its ten third moments ∫pᵢpⱼpₖ dA (i ≤ j ≤ k in
+/// the order of `THIRD`).
+type Moments = SVector<f64, 30>;
+
+/// The index triples of the surface's third moments, in their order in `Moments`.
+const THIRD: [[usize; 3]; 10] = [
+    [0, 0, 0],
+    [0, 0, 1],
+    [0, 0, 2],
+    [0, 1, 1],
+    [0, 1, 2],
+    [0, 2, 2],
+    [1, 1, 1],
+    [1, 1, 2],
+    [1, 2, 2],
+    [2, 2, 2],
+];
 
 /// The free surface: the part of the plane inside the tank.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -51,6 +66,62 @@ pub struct FreeSurface {
 pub struct LiquidBelow {
     pub properties: MassProperties,
     pub surface: FreeSurface,
+    /// The surface's ∫p pᵀ dA about the tank centre and its third moments, for
+    /// [`LiquidBelow::inertia_turn`].
+    surface_second_raw: Matrix3<f64>,
+    surface_third: [f64; 10],
+}
+
+impl LiquidBelow {
+    fn from_moments(moments: &Moments, density: f64) -> Self {
+        let s = moments.as_slice();
+        let mut surface_third = [0.0; 10];
+        surface_third.copy_from_slice(&s[20..30]);
+        LiquidBelow {
+            properties: mass_properties(moments, density),
+            surface: free_surface(moments),
+            surface_second_raw: symmetric(&s[10..20]),
+            surface_third,
+        }
+    }
+
+    /// The com's shift −J δn / V under a volume-preserving turn δn of the surface.
+    pub fn com_turn<T: RealField + Copy>(&self, dn: &Vector3<T>) -> Vector3<T> {
+        let per_turn = -self.surface.second_moment / self.properties.volume;
+        per_turn.map(|x| T::from_f64(x).expect("f64 converts")) * dn
+    }
+
+    /// The change of the central inertia under a volume-preserving turn δn of the
+    /// surface, to first order. The plane rises by δh = δn·(p̄ − p) over the surface
+    /// point p (p̄ its centroid), so ∫p pᵀ dV changes by ∫ p pᵀ δh dA, a contraction
+    /// of the surface's second and third moments; the shift of the com is then taken
+    /// out as the parallel-axis term.
+    pub fn inertia_turn<T: RealField + Copy>(&self, dn: &Vector3<T>) -> Matrix3<T> {
+        let t = |x: f64| T::from_f64(x).expect("f64 converts");
+        let rise_at_centroid = self.surface.centroid.map(t).dot(dn);
+        let mut second = self.surface_second_raw.map(t) * rise_at_centroid;
+        for (&[i, j, k], &value) in THIRD.iter().zip(&self.surface_third) {
+            // Each distinct ordering of (i, j, k) contributes to the (row, column) pair
+            // it names, once.
+            for (row, column, along) in distinct_orderings(i, j, k) {
+                second[(row, column)] -= t(value) * dn[along];
+            }
+        }
+        let volume = self.properties.volume;
+        let com = self.properties.com.map(t);
+        let shift = self.com_turn(dn);
+        let central = second - (shift * com.transpose() + com * shift.transpose()) * t(volume);
+        let density = t(self.properties.mass / volume);
+        (Matrix3::identity() * central.trace() - central) * density
+    }
+}
+
+/// The (row, column, contracted index) of every distinct permutation of (i, j, k).
+fn distinct_orderings(i: usize, j: usize, k: usize) -> Vec<(usize, usize, usize)> {
+    let mut all = vec![(i, j, k), (i, k, j), (j, i, k), (j, k, i), (k, i, j), (k, j, i)];
+    all.sort_unstable();
+    all.dedup();
+    all
 }
 
 /// Relative volume tolerance of [`TankShape::level_plane`]: the root search stops when
@@ -87,10 +158,7 @@ impl TankShape {
         check_plane(plane)?;
         check_density(density)?;
         let moments = self.moments_below(plane, DEFAULT_QUADRATURE_POINTS);
-        Ok(LiquidBelow {
-            properties: mass_properties(&moments, density),
-            surface: free_surface(&moments),
-        })
+        Ok(LiquidBelow::from_moments(&moments, density))
     }
 
     /// The free surface of `volume` \[m³\] of liquid at rest under an effective gravity
@@ -116,11 +184,7 @@ impl TankShape {
     ) -> Result<(Plane, LiquidBelow), GeometryError> {
         check_density(density)?;
         let (plane, moments) = self.level_moments(up, volume, guess)?;
-        let liquid = LiquidBelow {
-            properties: mass_properties(&moments, density),
-            surface: free_surface(&moments),
-        };
-        Ok((plane, liquid))
+        Ok((plane, LiquidBelow::from_moments(&moments, density)))
     }
 
     /// The level plane and the moments below it.
@@ -168,8 +232,9 @@ impl TankShape {
         // The surface is the whole section at x = d/n_x.
         let mut moments = sliced;
         let x = plane.offset / n.x;
-        let section = self.section_at(&Vector2::zeros(), 1.0, x).area.swept_at(x);
-        moments.fixed_rows_mut::<10>(10).copy_from(&section);
+        let section = self.section_at(&Vector2::zeros(), 1.0, x).area;
+        moments.fixed_rows_mut::<10>(10).copy_from(&section.swept_at(x));
+        moments.fixed_rows_mut::<10>(20).copy_from(&section.whole_third_at(x));
         moments
     }
 
@@ -186,6 +251,7 @@ impl TankShape {
         let norm = across.norm();
         if norm >= AXIAL_NORMAL {
             moments.fixed_rows_mut::<10>(10).copy_from(&(cut.chord.swept_at(x) / norm));
+            moments.fixed_rows_mut::<10>(20).copy_from(&(cut.chord.third_at(x) / norm));
         }
         moments
     }
@@ -341,9 +407,35 @@ impl AreaMoments {
     fn swept_at(&self, x: f64) -> SVector<f64, 10> {
         swept(x, self.area, self.y, self.z, self.yy, self.zz, self.yz)
     }
+
+    /// The third moments of a whole section at x, symmetric in y and z (the odd
+    /// moments in y, z vanish): a surface normal to the tank axis.
+    fn whole_third_at(&self, x: f64) -> SVector<f64, 10> {
+        SVector::<f64, 10>::from_fn(|n, _| match THIRD[n] {
+            [0, 0, 0] => x * x * x * self.area,
+            [0, 1, 1] => x * self.yy,
+            [0, 1, 2] => x * self.yz,
+            [0, 2, 2] => x * self.zz,
+            _ => 0.0,
+        })
+    }
 }
 
 impl Chord {
+    /// ∫ pᵢpⱼpₖ dv over the chord, p = a + v b with a = (x, q̄), b = (0, t):
+    /// ℓ aᵢaⱼaₖ + ℓ³/12 (aᵢbⱼbₖ + bᵢaⱼbₖ + bᵢbⱼaₖ) (the odd powers of v vanish).
+    fn third_at(&self, x: f64) -> SVector<f64, 10> {
+        let l = self.length;
+        let a = [x, self.midpoint.x, self.midpoint.y];
+        let b = [0.0, self.direction.x, self.direction.y];
+        let spread = l * l * l / 12.0;
+        SVector::<f64, 10>::from_fn(|n, _| {
+            let [i, j, k] = THIRD[n];
+            l * a[i] * a[j] * a[k]
+                + spread * (a[i] * b[j] * b[k] + b[i] * a[j] * b[k] + b[i] * b[j] * a[k])
+        })
+    }
+
     /// The chord's line moments: ∫dv = ℓ, ∫q dv = ℓ q̄, ∫q qᵀ dv = ℓ q̄ q̄ᵀ + ℓ³/12 t tᵀ.
     fn swept_at(&self, x: f64) -> SVector<f64, 10> {
         let (l, q, t) = (self.length, self.midpoint, self.direction);
@@ -474,18 +566,23 @@ fn polygon_moments(vertices: &[Vector2<f64>]) -> AreaMoments {
     m
 }
 
-/// The measure (V or A), centroid and central second moment ∫(p − p̄)(p − p̄)ᵀ of ten
-/// moments as `swept` orders them, by the parallel-axis shift.
-fn centred(s: &[f64]) -> (f64, Vector3<f64>, Matrix3<f64>) {
-    let measure = s[0];
-    let centroid = Vector3::new(s[1], s[2], s[3]) / measure;
+/// ∫p pᵀ of ten moments as `swept` orders them.
+fn symmetric(s: &[f64]) -> Matrix3<f64> {
     #[rustfmt::skip]
     let second = Matrix3::new(
         s[4], s[7], s[8],
         s[7], s[5], s[9],
         s[8], s[9], s[6],
-    ) - centroid * centroid.transpose() * measure;
-    (measure, centroid, second)
+    );
+    second
+}
+
+/// The measure (V or A), centroid and central second moment ∫(p − p̄)(p − p̄)ᵀ of ten
+/// moments as `swept` orders them, by the parallel-axis shift.
+fn centred(s: &[f64]) -> (f64, Vector3<f64>, Matrix3<f64>) {
+    let measure = s[0];
+    let centroid = Vector3::new(s[1], s[2], s[3]) / measure;
+    (measure, centroid, symmetric(s) - centroid * centroid.transpose() * measure)
 }
 
 /// Mass, centre of mass and central inertia from the volume moments.
@@ -498,7 +595,7 @@ fn mass_properties(s: &Moments, density: f64) -> MassProperties {
 /// The free surface from its area moments (a NaN centroid when the plane misses the
 /// tank).
 fn free_surface(s: &Moments) -> FreeSurface {
-    let (area, centroid, second_moment) = centred(&s.as_slice()[10..]);
+    let (area, centroid, second_moment) = centred(&s.as_slice()[10..20]);
     FreeSurface { area, centroid, second_moment }
 }
 

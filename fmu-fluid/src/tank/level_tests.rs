@@ -192,7 +192,7 @@ fn turning_the_surface_moves_the_com_by_its_second_moment() {
             let h = 1e-4;
             let difference = (com_turned(h) - com_turned(-h)) / (2.0 * h);
             let plane = shape.level_plane(&n, volume, None).unwrap();
-            let LiquidBelow { surface, properties } =
+            let LiquidBelow { surface, properties, .. } =
                 shape.liquid_and_surface_below(&plane, WATER).unwrap();
             let predicted = -(surface.second_moment * axis.cross(&n)) / properties.volume;
             let error = (predicted - difference).amax() / difference.amax();
