@@ -235,9 +235,10 @@ ANCF_TRUCK = {"fidelity": 2, "mesh.n[1]": 4, "mesh.n[2]": 2, "mesh.n[3]": 2}
     ({"solver.max_substeps": 1000000, "solver.max_step_time": 0.5}, "the step's wall-time budget of 0.5 s ran out"),
 ])
 def test_a_violent_step_stops_at_its_budget(new_slave, budget, words):
-    """100 g sideways: a 10 ms step took 320 to 480 sub-step attempts (6 to 11 s); it
-    stops where its budget ends."""
-    s = new_slave().initialize({**ANCF_TRUCK, **budget})
+    """100 g sideways against the thesis's Coulomb wall (contact.friction = 0.5): a 10 ms
+    step took 320 to 480 sub-step attempts (6 to 11 s); it stops where its budget ends.
+    (The default sliding wall takes the same load within 50 attempts a step for 1 s.)"""
+    s = new_slave().initialize({**ANCF_TRUCK, "contact.friction": 0.5, **budget})
     s.set({"tank.a[2]": 100 * 9.81})
     started = time.monotonic()
     with pytest.raises(FMICallException) as e:
