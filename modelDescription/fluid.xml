@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="tankslosh.fluid" guid="{7346c755-0a3f-d259-388b-052f1ab05c4e}" description="Liquid cargo in a vehicle tank: takes the tank&apos;s motion, returns the wrench of the liquid on the tank" author="tankslosh" version="0.1.0" generationTool="tankslosh fmi2 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="tankslosh.fluid" guid="{83aeb3a1-6eca-ebd6-0373-14c49453e516}" description="Liquid cargo in a vehicle tank: takes the tank&apos;s motion, returns the wrench of the liquid on the tank" author="tankslosh" version="0.1.0" generationTool="tankslosh fmi2 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="fluid" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="2" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -57,6 +57,8 @@
         <Item name="rigid" value="1" description="Liquid frozen at its fill level (equivalent rigid body)"/>
         <Item name="ancf" value="2" description="ANCF continuum liquid (thesis Ch. 2-3): box tanks with exact walls, curved tanks with penalty contact"/>
         <Item name="ancf-ffr" value="3" description="ANCF/FFR continuum liquid (thesis Ch. 4): nodal positions and infinitesimal rotations in the tank frame, one pressure an element, held stable by node-rotation and hourglass penalties. Needs a finer mesh than ANCF: on the thesis&apos;s 112-element truck mesh a steady 0.3 g tilt is 1.4 % short but a spurious mode at 0.6 of the sloshing frequency takes a fifth of its lateral mass; on 14 x 8 x 4 (mesh.n) the sloshing mode is 2.6 % high and the tilt 0.4 % short (docs/validation.md); for comparison with the thesis, not for loads"/>
+        <Item name="quasi-static" value="4" description="Free surface at every instant the plane normal to the effective gravity that holds the liquid&apos;s volume (any tank shape and fill): steady states exact, no sloshing"/>
+        <Item name="pendulum" value="5" description="The quasi-static surface reached through the first lateral and longitudinal sloshing modes (potential theory for the tank and fill) as damped pendulums: an equivalent mechanical model"/>
       </Enumeration>
     </SimpleType>
     <SimpleType name="InputAxes" description="Convention of the motion inputs">
@@ -83,7 +85,7 @@
   <DefaultExperiment startTime="0.0" stopTime="10.0" stepSize="0.01"/>
   <ModelVariables>
     <!-- 1 -->
-    <ScalarVariable name="fidelity" valueReference="0" description="Liquid model: rigid = frozen at the fill level (thesis Sec. 2.9); ancf = ANCF continuum (box, cylinder and ellipsoidal-head tanks); ancf-ffr = ANCF/FFR continuum (thesis Ch. 4): a reduced liquid, stiffer on coarse meshes, see docs/validation.md" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="fidelity" valueReference="0" description="Liquid model: rigid = frozen at the fill level (thesis Sec. 2.9); ancf = ANCF continuum (box, cylinder and ellipsoidal-head tanks); ancf-ffr = ANCF/FFR continuum (thesis Ch. 4): a reduced liquid, stiffer on coarse meshes, see docs/validation.md; quasi-static = free surface normal to the effective gravity; pendulum = that surface reached through the first sloshing modes" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="Fidelity" start="1"/>
     </ScalarVariable>
     <!-- 2 -->
@@ -454,6 +456,10 @@
     <ScalarVariable name="contact.layer_frequency" valueReference="79" description="ancf: frequency the wall&apos;s viscous (Stokes) boundary layer is tuned to, a wall shear rho sqrt(nu omega / 2) per unit slip velocity; 0: the geometric mean of the tank&apos;s first lateral and longitudinal sloshing frequencies (potential theory)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" min="0.0" start="0.0"/>
     </ScalarVariable>
+    <!-- 94 -->
+    <ScalarVariable name="pendulum.damping" valueReference="80" description="pendulum: damping ratio of both sloshing modes; 0: the wall&apos;s Stokes layer for liquid.viscosity, each mode at its own frequency (about 2.4e-4 for water half-filling the truck&apos;s tank)" causality="parameter" variability="fixed" initial="exact">
+      <Real min="0.0" max="1.0" start="0.0"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -481,15 +487,15 @@
       <Unknown index="90" dependencies="16 17 18 19 23 24 25 26 27 28 29 30 31 73 74 75 76 77 78 79 80 81 82 83 84"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="32" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 73 74 75 76 77 78 79 80 81 82 83 84 91 92 93"/>
-      <Unknown index="33" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 73 74 75 76 77 78 79 80 81 82 83 84 91 92 93"/>
-      <Unknown index="34" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 73 74 75 76 77 78 79 80 81 82 83 84 91 92 93"/>
-      <Unknown index="35" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 73 74 75 76 77 78 79 80 81 82 83 84 91 92 93"/>
-      <Unknown index="36" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 73 74 75 76 77 78 79 80 81 82 83 84 91 92 93"/>
-      <Unknown index="37" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 73 74 75 76 77 78 79 80 81 82 83 84 91 92 93"/>
-      <Unknown index="38" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 91 92 93"/>
-      <Unknown index="39" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 91 92 93"/>
-      <Unknown index="40" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 91 92 93"/>
+      <Unknown index="32" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 73 74 75 76 77 78 79 80 81 82 83 84 91 92 93 94"/>
+      <Unknown index="33" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 73 74 75 76 77 78 79 80 81 82 83 84 91 92 93 94"/>
+      <Unknown index="34" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 73 74 75 76 77 78 79 80 81 82 83 84 91 92 93 94"/>
+      <Unknown index="35" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 73 74 75 76 77 78 79 80 81 82 83 84 91 92 93 94"/>
+      <Unknown index="36" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 73 74 75 76 77 78 79 80 81 82 83 84 91 92 93 94"/>
+      <Unknown index="37" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 73 74 75 76 77 78 79 80 81 82 83 84 91 92 93 94"/>
+      <Unknown index="38" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 91 92 93 94"/>
+      <Unknown index="39" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 91 92 93 94"/>
+      <Unknown index="40" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 91 92 93 94"/>
       <Unknown index="41" dependencies="2 3 4 5 6 7"/>
       <Unknown index="42" dependencies="2 3 4 5 6 7 8 9"/>
       <Unknown index="43" dependencies="2 3 4 5 6 7 8 9"/>
@@ -499,19 +505,19 @@
       <Unknown index="47" dependencies="2 3 4 5 6 7 8 9"/>
       <Unknown index="48" dependencies="2 3 4 5 6 7 8 9"/>
       <Unknown index="49" dependencies="2 3 4 5 6 7 8 9"/>
-      <Unknown index="65" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 91 92 93"/>
-      <Unknown index="66" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 91 92 93"/>
-      <Unknown index="67" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 91 92 93"/>
-      <Unknown index="68" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 91 92 93"/>
-      <Unknown index="69" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 91 92 93"/>
-      <Unknown index="70" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 91 92 93"/>
-      <Unknown index="71" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 91 92 93"/>
-      <Unknown index="85" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 73 74 75 76 77 78 79 80 81 82 83 84 91 92 93"/>
-      <Unknown index="86" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 73 74 75 76 77 78 79 80 81 82 83 84 91 92 93"/>
-      <Unknown index="87" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 73 74 75 76 77 78 79 80 81 82 83 84 91 92 93"/>
-      <Unknown index="88" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 73 74 75 76 77 78 79 80 81 82 83 84 91 92 93"/>
-      <Unknown index="89" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 73 74 75 76 77 78 79 80 81 82 83 84 91 92 93"/>
-      <Unknown index="90" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 73 74 75 76 77 78 79 80 81 82 83 84 91 92 93"/>
+      <Unknown index="65" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 91 92 93 94"/>
+      <Unknown index="66" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 91 92 93 94"/>
+      <Unknown index="67" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 91 92 93 94"/>
+      <Unknown index="68" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 91 92 93 94"/>
+      <Unknown index="69" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 91 92 93 94"/>
+      <Unknown index="70" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 91 92 93 94"/>
+      <Unknown index="71" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 91 92 93 94"/>
+      <Unknown index="85" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 73 74 75 76 77 78 79 80 81 82 83 84 91 92 93 94"/>
+      <Unknown index="86" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 73 74 75 76 77 78 79 80 81 82 83 84 91 92 93 94"/>
+      <Unknown index="87" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 73 74 75 76 77 78 79 80 81 82 83 84 91 92 93 94"/>
+      <Unknown index="88" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 73 74 75 76 77 78 79 80 81 82 83 84 91 92 93 94"/>
+      <Unknown index="89" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 73 74 75 76 77 78 79 80 81 82 83 84 91 92 93 94"/>
+      <Unknown index="90" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 73 74 75 76 77 78 79 80 81 82 83 84 91 92 93 94"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

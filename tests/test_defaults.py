@@ -14,7 +14,7 @@ import pytest
 
 from harness import FMU_PATH, VEHICLE_FMU_PATH
 
-FIDELITY = {"rigid": 1, "ancf": 2, "ancf-ffr": 3}
+FIDELITY = {"rigid": 1, "ancf": 2, "ancf-ffr": 3, "quasi-static": 4, "pendulum": 5}
 VEHICLE = {"spring_tank": 1, "truck": 2}
 
 

@@ -19,6 +19,7 @@ pub mod pendulum;
 pub mod quadrature;
 pub mod quasi_static;
 pub mod rigid;
+pub mod surface_fidelity;
 pub mod tank;
 pub mod variables;
 

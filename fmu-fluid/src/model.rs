@@ -1,9 +1,10 @@
 //! fluid.fmu's model behind the FMI layer: reads its parameters and inputs from the
 //! value arrays (by value references resolved once from the table) and writes outputs.
 //!
-//! Two fidelities: rigid (the liquid frozen at its fill level, closed-form wrench) and
-//! ancf (the continuum liquid of [`crate::liquid`] in a box tank, advanced by
-//! [`crate::ancf_fidelity`]). The rigid path is the same as before ancf existed.
+//! The fidelities: rigid (the liquid frozen at its fill level, closed-form wrench);
+//! quasi-static and pendulum (a plane free surface, [`crate::surface_fidelity`]); ancf,
+//! ancf-ffr and the modal liquid (the continuum of [`crate::liquid`], advanced by
+//! [`crate::ancf_fidelity`]).
 
 use std::sync::OnceLock;
 
@@ -14,7 +15,7 @@ use fmi2::slave::{
     StateWriter, Step, Values, VariableTable,
 };
 use nalgebra::Vector3;
-use num_dual::{Dual2_64, Dual64};
+use num_dual::{Dual2_64, Dual64, DualNum};
 
 use crate::ancf_fidelity::{
     AdvanceError, AncfLiquid, AncfSetup, Coordinates, FfrPenalties, FrameInputs, WallLayer,
@@ -24,10 +25,11 @@ use crate::body_axes::world_motion;
 use crate::liquid::{ContactParams, LiquidParams};
 use crate::mesh_defaults::mesh_counts;
 use crate::rigid::{rotation, wrench};
+use crate::surface_fidelity::{SurfaceKind, SurfaceLiquid, RATE_STEP};
 use crate::tank::{MassProperties, TankShape};
 use crate::variables::{
-    self, AXES_BODY, AXES_WORLD, FIDELITY_ANCF, FIDELITY_ANCF_FFR, FIDELITY_RIGID, SHAPE_BOX,
-    SHAPE_CYLINDER, SHAPE_ELLIPSOIDAL,
+    self, AXES_BODY, AXES_WORLD, FIDELITY_ANCF, FIDELITY_ANCF_FFR, FIDELITY_PENDULUM,
+    FIDELITY_QUASI_STATIC, FIDELITY_RIGID, SHAPE_BOX, SHAPE_CYLINDER, SHAPE_ELLIPSOIDAL,
 };
 
 /// Value references of the variables the model reads and writes.
@@ -50,6 +52,7 @@ struct Ports {
     max_substeps: u32,
     max_step_time: u32,
     layer_frequency: u32,
+    pendulum_damping: u32,
     volume_error: u32,
     min_det_j: u32,
     kinetic_energy: u32,
@@ -125,6 +128,7 @@ impl Ports {
             max_substeps: t.find_integer("solver.max_substeps")?,
             max_step_time: real("solver.max_step_time")?,
             layer_frequency: real("contact.layer_frequency")?,
+            pendulum_damping: real("pendulum.damping")?,
             volume_error: real("liquid.volume_error")?,
             min_det_j: real("liquid.min_det_j")?,
             kinetic_energy: real("liquid.kinetic_energy")?,
@@ -184,6 +188,8 @@ struct Configuration {
     gravity: Vector3<f64>,
     axes: InputAxes,
     ancf: Option<AncfSetup>,
+    /// The surface fidelities' kind (quasi-static, pendulum) and fill.
+    surface: Option<(SurfaceKind, f64)>,
     /// What bounds an ancf communication step.
     budget: Budget,
 }
@@ -285,13 +291,24 @@ impl Configuration {
             .liquid(r(p.fill), r(p.density))
             .map_err(|e| ModelError::Invalid(e.to_string()))?;
         let gravity = Vector3::from(p.gravity.map(r));
-        let ancf = match values.integer[p.fidelity as usize] {
-            FIDELITY_RIGID => None,
+        let fidelity = values.integer[p.fidelity as usize];
+        let ancf = match fidelity {
+            FIDELITY_RIGID | FIDELITY_QUASI_STATIC | FIDELITY_PENDULUM => None,
             FIDELITY_ANCF => Some(ancf_setup(values, &shape, r(p.fill), Coordinates::Ancf)?),
             FIDELITY_ANCF_FFR => Some(ancf_setup(values, &shape, r(p.fill), Coordinates::AncfFfr)?),
             other => {
                 return Err(ModelError::Invalid(format!("fidelity = {other} is not a Fidelity")))
             }
+        };
+        let surface = match fidelity {
+            FIDELITY_QUASI_STATIC => Some((SurfaceKind::QuasiStatic, r(p.fill))),
+            FIDELITY_PENDULUM => {
+                let zeta = r(p.pendulum_damping);
+                let nu = r(p.viscosity) / r(p.density);
+                let damping = (zeta > 0.0).then_some(zeta);
+                Some((SurfaceKind::Pendulum { damping, nu }, r(p.fill)))
+            }
+            _ => None,
         };
         let axes = match values.integer[p.input_axes as usize] {
             AXES_WORLD => InputAxes::World,
@@ -302,7 +319,8 @@ impl Configuration {
                 )))
             }
         };
-        Ok(Configuration { shape, liquid, gravity, axes, ancf, budget: step_budget(values) })
+        let budget = step_budget(values);
+        Ok(Configuration { shape, liquid, gravity, axes, ancf, surface, budget })
     }
 
     /// The tank's motion in the world frame from the inputs of the configured
@@ -331,6 +349,8 @@ pub struct FluidModel {
     config: Option<Configuration>,
     /// The running continuum liquid (fidelity ancf, after initialization).
     ancf: Option<AncfLiquid>,
+    /// The running surface liquid (quasi-static, pendulum, after initialization).
+    surface: Option<SurfaceLiquid>,
     /// The volume error is past [`VOLUME_WARNING`] (warned of on getting there).
     volume_warned: bool,
     warnings: Vec<String>,
@@ -368,13 +388,16 @@ impl FluidModel {
 
     /// The wrench (world frame) and the same in tank axes for the motion given by
     /// `lift` (one value per input reference).
-    fn wrench_of<T: nalgebra::RealField + Copy>(
+    fn wrench_of<T: DualNum<Primitive = f64> + nalgebra::RealField + Copy>(
         &self,
         lift: impl Fn(u32) -> T,
     ) -> Result<[Wrench<T>; 2], ModelError> {
         let c = self.config()?;
         let m = c.motion(lift);
-        let world = wrench(&c.liquid, &c.gravity, &m);
+        let world = match &self.surface {
+            Some(liquid) => liquid.wrench(&c.gravity, &m).map_err(surface_error)?,
+            None => wrench(&c.liquid, &c.gravity, &m),
+        };
         let tank = world.rotated(&rotation(&m.q).transpose());
         Ok([world, tank])
     }
@@ -383,8 +406,9 @@ impl FluidModel {
         let p = ports();
         let c = self.config()?;
         Self::write_wrenches(values, w);
+        let com = self.surface.as_ref().map_or(c.liquid.com, SurfaceLiquid::com);
         for i in 0..3 {
-            values.real[p.com[i] as usize] = c.liquid.com[i];
+            values.real[p.com[i] as usize] = com[i];
         }
         values.real[p.volume_error as usize] = 0.0;
         values.real[p.min_det_j as usize] = 1.0;
@@ -409,6 +433,12 @@ impl FluidModel {
         for (r, col, vr) in p.inertia {
             values.real[vr as usize] = c.liquid.inertia[(r, col)];
         }
+    }
+
+    fn surface_liquid(&mut self) -> Result<&mut SurfaceLiquid, ModelError> {
+        self.surface
+            .as_mut()
+            .ok_or_else(|| ModelError::Invalid("surface liquid used before initialization".into()))
     }
 
     fn liquid(&mut self) -> Result<&mut AncfLiquid, ModelError> {
@@ -507,6 +537,46 @@ impl FluidModel {
     }
 }
 
+impl FluidModel {
+    /// d/dt and d²/dt² of the wrench (world and tank axes) along the surface liquid's
+    /// trajectory under the inputs' polynomial ([`SurfaceLiquid::wrench_rates`]).
+    fn surface_output_rates(
+        &self,
+        values: &Values,
+        inputs: &InputDerivatives,
+    ) -> Result<[[Wrench<f64>; 2]; 2], ModelError> {
+        let c = self.config()?;
+        let liquid = self.surface.as_ref().ok_or_else(|| {
+            ModelError::Invalid("surface liquid used before initialization".into())
+        })?;
+        let motion_at = |tau: f64| c.motion(|vr| inputs.value_at(values, vr as usize, tau));
+        // Both frames' wrench a moment before, at and after the communication point.
+        let at = |tau: f64| -> Result<[Wrench<f64>; 2], crate::tank::GeometryError> {
+            let m = motion_at(tau);
+            let world = liquid.advanced(&c.gravity, motion_at, tau)?.wrench(&c.gravity, &m)?;
+            Ok([world, world.rotated(&rotation(&m.q).transpose())])
+        };
+        let h = RATE_STEP;
+        let (minus, now, plus) = (
+            at(-h).map_err(surface_error)?,
+            at(0.0).map_err(surface_error)?,
+            at(h).map_err(surface_error)?,
+        );
+        let rate = |k: usize| {
+            let first = (plus[k] + -minus[k]).scaled(0.5 / h);
+            let second = (plus[k] + minus[k] + now[k].scaled(-2.0)).scaled(1.0 / (h * h));
+            [first, second]
+        };
+        let (world, tank) = (rate(0), rate(1));
+        Ok([[world[0], tank[0]], [world[1], tank[1]]])
+    }
+}
+
+/// A surface liquid's geometry refused (a fill or gravity it cannot level).
+fn surface_error(e: crate::tank::GeometryError) -> ModelError {
+    ModelError::Invalid(format!("surface liquid: {e}"))
+}
+
 fn as_wrenches(r: &WrenchRates) -> [Wrench<f64>; 2] {
     [r.world, r.tank]
 }
@@ -527,6 +597,7 @@ impl Model for FluidModel {
     fn configure(&mut self, values: &Values) -> Result<(), ModelError> {
         self.config = Some(Configuration::from(values)?);
         self.ancf = None;
+        self.surface = None;
         Ok(())
     }
 
@@ -539,6 +610,12 @@ impl Model for FluidModel {
             let motion = c.motion(|vr| values.real[vr as usize]);
             self.ancf = Some(AncfLiquid::settled(setup, motion, 0.0).map_err(ModelError::Invalid)?);
             return self.write_ancf_outputs(values);
+        }
+        if let Some((kind, fill)) = c.surface {
+            let motion = c.motion(|vr| values.real[vr as usize]);
+            let density = c.liquid.mass / c.liquid.volume;
+            let liquid = SurfaceLiquid::settled(kind, c.shape, fill, density, &c.gravity, &motion);
+            self.surface = Some(liquid.map_err(surface_error)?);
         }
         let w = self.wrench_of(|vr| values.real[vr as usize])?;
         self.write_outputs(values, &w)
@@ -574,6 +651,11 @@ impl Model for FluidModel {
                 self.check_volume(values.real[ports().volume_error as usize], t_end);
             }
             return Ok(());
+        }
+        if c.surface.is_some() {
+            let motion_at =
+                |tau: f64| c.motion(|vr| step.inputs.value_at(values, vr as usize, tau));
+            self.surface_liquid()?.advance(&c.gravity, motion_at, step.h).map_err(surface_error)?;
         }
         let w = self.wrench_of(at_end)?;
         self.write_outputs(values, &w)
@@ -625,6 +707,13 @@ impl Model for FluidModel {
             }
             return Ok(());
         }
+        if self.surface.is_some() {
+            let rates = self.surface_output_rates(values, inputs)?;
+            for ((o, &vr), &order) in out.iter_mut().zip(vrs).zip(orders) {
+                *o = Self::wrench_part(vr, &rates[order as usize - 1], |x| x);
+            }
+            return Ok(());
+        }
         let w = self.wrench_of(|vr| {
             let (d1, d2) = inputs.rates_at(vr as usize, 0.0);
             Dual2_64::new(values.real[vr as usize], d1, d2)
@@ -636,10 +725,19 @@ impl Model for FluidModel {
     }
 
     /// Whether the model was configured (1) or not (0); the rigid liquid has no state
-    /// beyond its parameters. The ancf liquid then writes a flag (0: not initialized,
-    /// 1: running) and its integrator state.
+    /// beyond its parameters. The ancf and surface liquids then write a flag (0: not
+    /// initialized, 1: running) and their state.
     fn write_state(&self, w: &mut StateWriter) {
         w.u8(self.config.is_some().into());
+        if self.config.as_ref().is_some_and(|c| c.surface.is_some()) {
+            match &self.surface {
+                None => w.u8(0),
+                Some(liquid) => {
+                    w.u8(1);
+                    w.f64s(&liquid.saved_state());
+                }
+            }
+        }
         if self.config.as_ref().is_some_and(|c| c.ancf.is_some()) {
             match &self.ancf {
                 None => w.u8(0),
@@ -663,6 +761,25 @@ impl Model for FluidModel {
             b => return Err(StateError::Invalid(format!("configuration flag {b}"))),
         };
         self.ancf = None;
+        self.surface = None;
+        if let Some(c) = self.config.as_ref().filter(|c| c.surface.is_some()) {
+            let (kind, fill) = c.surface.expect("filtered on it");
+            match r.u8()? {
+                0 => {}
+                1 => {
+                    let saved = r.f64s(SurfaceLiquid::saved_len(&kind))?;
+                    let density = c.liquid.mass / c.liquid.volume;
+                    let start = TankMotion::at_rest();
+                    let invalid = |e: String| StateError::Invalid(e);
+                    let mut liquid =
+                        SurfaceLiquid::settled(kind, c.shape, fill, density, &c.gravity, &start)
+                            .map_err(|e| invalid(e.to_string()))?;
+                    liquid.restore(&saved).map_err(invalid)?;
+                    self.surface = Some(liquid);
+                }
+                b => return Err(StateError::Invalid(format!("surface flag {b}"))),
+            }
+        }
         if let Some(setup) = self.config.as_ref().and_then(|c| c.ancf) {
             match r.u8()? {
                 0 => {}

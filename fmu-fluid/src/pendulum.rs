@@ -107,6 +107,9 @@ pub struct PendulumLiquid {
     state: PendulumState,
     /// The surface of the current state, a warm start for the next.
     surface: Plane,
+    /// The warm start the current state's geometry was found from: with the state, it
+    /// reproduces that geometry to the bit ([`PendulumLiquid::saved_state`]).
+    guess: f64,
     geometry: ComGeometry,
 }
 
@@ -133,6 +136,7 @@ impl PendulumLiquid {
             modes,
             state,
             surface,
+            guess: surface.offset,
             geometry: ComGeometry {
                 properties: shape.liquid_below(&surface, density)?,
                 gradient: [Vector3::zeros(); 2],
@@ -154,6 +158,20 @@ impl PendulumLiquid {
     /// Mass properties at the current surface (tank frame).
     pub fn properties(&self) -> &MassProperties {
         &self.geometry.properties
+    }
+
+    /// The state as numbers: the warm start of its geometry, the angles, the rates.
+    pub fn saved_state(&self) -> [f64; 5] {
+        let s = &self.state;
+        [self.guess, s.angle.x, s.angle.y, s.rate.x, s.rate.y]
+    }
+
+    /// Restores [`PendulumLiquid::saved_state`]'s numbers, the geometry found again
+    /// from the same warm start, so that the run goes on to the bit as it went.
+    pub fn restore(&mut self, saved: &[f64; 5]) -> Result<(), GeometryError> {
+        self.surface.offset = saved[0];
+        let angle = Vector2::new(saved[1], saved[2]);
+        self.set_state(PendulumState { angle, rate: Vector2::new(saved[3], saved[4]) })
     }
 
     /// Restores a state saved by [`PendulumLiquid::state`] (FMU state rollback).
@@ -274,6 +292,7 @@ impl PendulumLiquid {
     /// (∂G/∂s · ṡ) ṡ, G the gradient, with ∂G/∂s · ṡ from G one small step ahead along
     /// the swing (taken first, so that the state's own surface is the last one found).
     fn com_geometry(&mut self, state: &PendulumState) -> Result<ComGeometry, GeometryError> {
+        self.guess = self.surface.offset;
         let speed = state.rate.norm();
         let ahead = if speed > 0.0 {
             let step = SWING_STEP / speed;

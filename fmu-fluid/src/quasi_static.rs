@@ -126,6 +126,14 @@ impl QuasiStaticLiquid {
         Ok(wrench_of_body(below.properties.mass, &com, &inertia, g, motion))
     }
 
+    /// Puts the liquid under `plane` (a surface it had: [`QuasiStaticLiquid::surface`]),
+    /// as it was there.
+    pub fn restore_surface(&mut self, plane: Plane) -> Result<(), GeometryError> {
+        self.liquid = self.shape.liquid_and_surface_below(&plane, self.density)?;
+        self.surface = plane;
+        Ok(())
+    }
+
     /// Moves the surface normal to `gravity_tank` (tank axes), holding the volume.
     pub fn level(&mut self, gravity_tank: &Vector3<f64>) -> Result<(), GeometryError> {
         let up = -gravity_tank;

@@ -20,6 +20,8 @@ pub const SHAPE_BOX: i32 = 3;
 pub const FIDELITY_RIGID: i32 = 1;
 pub const FIDELITY_ANCF: i32 = 2;
 pub const FIDELITY_ANCF_FFR: i32 = 3;
+pub const FIDELITY_QUASI_STATIC: i32 = 4;
+pub const FIDELITY_PENDULUM: i32 = 5;
 
 /// Enumeration `InputAxes`: values of the `input.axes` parameter.
 pub const AXES_WORLD: i32 = 1;
@@ -90,7 +92,7 @@ fn parameters() -> Vec<Var> {
     let mut v = vec![
         Var::enumeration(
             "fidelity",
-            "Liquid model: rigid = frozen at the fill level (thesis Sec. 2.9); ancf = ANCF continuum (box, cylinder and ellipsoidal-head tanks); ancf-ffr = ANCF/FFR continuum (thesis Ch. 4): a reduced liquid, stiffer on coarse meshes, see docs/validation.md",
+            "Liquid model: rigid = frozen at the fill level (thesis Sec. 2.9); ancf = ANCF continuum (box, cylinder and ellipsoidal-head tanks); ancf-ffr = ANCF/FFR continuum (thesis Ch. 4): a reduced liquid, stiffer on coarse meshes, see docs/validation.md; quasi-static = free surface normal to the effective gravity; pendulum = that surface reached through the first sloshing modes",
             "Fidelity",
             FIDELITY_RIGID,
         ),
@@ -373,13 +375,22 @@ fn body_axes() -> Vec<Var> {
 /// Parameters added after the table was first published (appended so that earlier
 /// value references stay).
 fn later_parameters() -> Vec<Var> {
-    vec![Var::parameter(
-        "contact.layer_frequency",
-        "ancf: frequency the wall's viscous (Stokes) boundary layer is tuned to, a wall shear rho sqrt(nu omega / 2) per unit slip velocity; 0: the geometric mean of the tank's first lateral and longitudinal sloshing frequencies (potential theory)",
-        "rad/s",
-        0.0,
-    )
-    .range(Some(0.0), None)]
+    vec![
+        Var::parameter(
+            "contact.layer_frequency",
+            "ancf: frequency the wall's viscous (Stokes) boundary layer is tuned to, a wall shear rho sqrt(nu omega / 2) per unit slip velocity; 0: the geometric mean of the tank's first lateral and longitudinal sloshing frequencies (potential theory)",
+            "rad/s",
+            0.0,
+        )
+        .range(Some(0.0), None),
+        Var::parameter(
+            "pendulum.damping",
+            "pendulum: damping ratio of both sloshing modes; 0: the wall's Stokes layer for liquid.viscosity, each mode at its own frequency (about 2.4e-4 for water half-filling the truck's tank)",
+            "",
+            0.0,
+        )
+        .range(Some(0.0), Some(1.0)),
+    ]
 }
 
 fn calculated_parameters() -> Vec<Var> {
@@ -460,6 +471,8 @@ pub fn info() -> &'static ModelInfo {
                     ("rigid", FIDELITY_RIGID, "Liquid frozen at its fill level (equivalent rigid body)"),
                     ("ancf", FIDELITY_ANCF, "ANCF continuum liquid (thesis Ch. 2-3): box tanks with exact walls, curved tanks with penalty contact"),
                     ("ancf-ffr", FIDELITY_ANCF_FFR, "ANCF/FFR continuum liquid (thesis Ch. 4): nodal positions and infinitesimal rotations in the tank frame, one pressure an element, held stable by node-rotation and hourglass penalties. Needs a finer mesh than ANCF: on the thesis's 112-element truck mesh a steady 0.3 g tilt is 1.4 % short but a spurious mode at 0.6 of the sloshing frequency takes a fifth of its lateral mass; on 14 x 8 x 4 (mesh.n) the sloshing mode is 2.6 % high and the tilt 0.4 % short (docs/validation.md); for comparison with the thesis, not for loads"),
+                    ("quasi-static", FIDELITY_QUASI_STATIC, "Free surface at every instant the plane normal to the effective gravity that holds the liquid's volume (any tank shape and fill): steady states exact, no sloshing"),
+                    ("pendulum", FIDELITY_PENDULUM, "The quasi-static surface reached through the first lateral and longitudinal sloshing modes (potential theory for the tank and fill) as damped pendulums: an equivalent mechanical model"),
                 ]),
                 EnumerationType::new("InputAxes", "Convention of the motion inputs", &[
                     ("world", AXES_WORLD, "tank.*: position, orientation quaternion, velocities and accelerations in the world frame (DESIGN.md's port contract); wrench.* in the world frame"),
