@@ -28,7 +28,7 @@ from fmpy import simulate_fmu
 from fmpy.util import write_csv
 
 MPH = 0.44704  # m/s
-FIDELITY = {"rigid": 1, "ancf": 2, "ancf-ffr": 3}  # fluid.fmu's Fidelity enumeration
+FIDELITY = {"rigid": 1, "ancf": 2, "ancf-ffr": 3, "quasi-static": 4, "pendulum": 5}  # fluid.fmu's Fidelity enumeration
 WRENCH = ["wrench.f[1]", "wrench.f[2]", "wrench.f[3]", "wrench.t[1]", "wrench.t[2]", "wrench.t[3]"]
 OBSERVABLES = ["liquid.min_det_j", "liquid.volume_error", "liquid.kinetic_energy"]
 
@@ -97,7 +97,7 @@ def main():
                         help="lane changes one after the other, alternately out and back")
     parser.add_argument("--stop", type=float, default=8.0, help="end of the run [s]")
     parser.add_argument("--step", type=float, default=0.005, help="communication step [s]")
-    parser.add_argument("--fidelity", choices=["rigid", "ancf"], default="rigid")
+    parser.add_argument("--fidelity", choices=["rigid", "ancf", "quasi-static", "pendulum"], default="rigid")
     parser.add_argument("--solver-step", type=float, default=0.01, help="ancf internal step [s]")
     parser.add_argument("--fill", type=float, default=0.5, help="liquid depth over tank height")
     parser.add_argument("--plot", help="with --fidelity ancf: write a PNG of ancf beside rigid")
