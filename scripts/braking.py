@@ -22,8 +22,8 @@ import sys
 
 import numpy as np
 
-from lane_change import (MPH, OBSERVABLES, WRENCH, health, plot_beside, report_run, save, signal,
-                         simulate)
+from lane_change import (FRICTION_HELP, MPH, OBSERVABLES, WRENCH, health, liquid_start, plot_beside,
+                         report_run, save, signal, simulate)
 
 G = 9.81  # m/s2, fluid.fmu's default gravity
 RADIUS, LENGTH = 0.83, 5.05  # m, fluid.fmu's default (truck) tank
@@ -173,6 +173,7 @@ def main():
     parser.add_argument("--contact-stiffness", type=float,
                         help="ancf: the wall's penalty stiffness K [Pa/m^1.5] (default: the FMU's)")
     parser.add_argument("--fill", type=float, default=0.5, help="liquid depth over tank height")
+    parser.add_argument("--friction", type=float, help=FRICTION_HELP)
     parser.add_argument("--plot", help="with --fidelity ancf: write a PNG of ancf beside rigid")
     args = parser.parse_args()
     if args.fidelity == "ancf" and args.out == parser.get_default("out"):
@@ -182,7 +183,7 @@ def main():
     t = np.arange(0.0, args.stop + args.step / 2, args.step / 10)
     motion = signal(t, braking(t, v0, v1, args.start, args.duration))
     outputs = WRENCH + ["liquid.com[1]", "liquid.com[2]", "liquid.com[3]"]
-    extra = {"fill": args.fill}
+    extra = liquid_start(args)
     if args.fidelity == "ancf":
         outputs += OBSERVABLES
         if args.contact_stiffness is not None:

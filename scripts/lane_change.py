@@ -31,6 +31,8 @@ MPH = 0.44704  # m/s
 FIDELITY = {"rigid": 1, "ancf": 2, "ancf-ffr": 3}  # fluid.fmu's Fidelity enumeration
 WRENCH = ["wrench.f[1]", "wrench.f[2]", "wrench.f[3]", "wrench.t[1]", "wrench.t[2]", "wrench.t[3]"]
 OBSERVABLES = ["liquid.min_det_j", "liquid.volume_error", "liquid.kinetic_energy"]
+FRICTION_HELP = ("ancf: the wall's Coulomb friction, contact.friction (default: the FMU's, 0, "
+                 "water sliding; 0.5 is the thesis's wall)")
 
 
 def lateral(t, offset, duration, start):
@@ -100,6 +102,7 @@ def main():
     parser.add_argument("--fidelity", choices=["rigid", "ancf"], default="rigid")
     parser.add_argument("--solver-step", type=float, default=0.01, help="ancf internal step [s]")
     parser.add_argument("--fill", type=float, default=0.5, help="liquid depth over tank height")
+    parser.add_argument("--friction", type=float, help=FRICTION_HELP)
     parser.add_argument("--plot", help="with --fidelity ancf: write a PNG of ancf beside rigid")
     parser.add_argument("--plot-observables",
                         help="with --fidelity ancf: write a PNG of the force, energy, det J and volume")
@@ -115,7 +118,7 @@ def main():
         outputs += OBSERVABLES
 
     result, failure, wall, _ = simulate(args.fmu, args.fidelity, motion, outputs, args.stop, args.step,
-                                     args.solver_step, start_values={"fill": args.fill})
+                                     args.solver_step, start_values=liquid_start(args))
     out = pathlib.Path(args.out)
     mass = -result["wrench.f[3]"][0] / 9.81
     peak_lateral = np.abs(result["wrench.f[2]"]).max()
@@ -137,6 +140,14 @@ def main():
     if args.plot_observables:
         plot_observables(args.plot_observables, result, args)
     return 0 if failure is None else 1
+
+
+def liquid_start(args):
+    """The start values the command line sets: the fill, and the wall friction if given."""
+    start = {"fill": args.fill}
+    if args.friction is not None:
+        start["contact.friction"] = args.friction
+    return start
 
 
 def simulate(fmu, fidelity, motion, outputs, stop, step, solver_step=0.01, start_values=None):
