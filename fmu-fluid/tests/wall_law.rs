@@ -11,6 +11,9 @@
 //! - the sloshing energy never growing with the tank at rest;
 //! - det J and the volume bounded.
 //!
+//! Two harder cases (a 1 g lateral step, a 0.5 g braking pulse, each on and off, on a
+//! coarse mesh) check the last two after forcing far outside the linear range.
+//!
 //! The runs are those of `cargo run --release -p fmu-fluid --example free_sloshing`
 //! (docs/validation.md, "The wall law"), built as fluid.fmu builds its liquid.
 
@@ -242,4 +245,49 @@ fn the_thesis_friction_holds_a_tilted_surface() {
     assert!(m.frequency_error > 0.2, "{}", m.frequency_error);
     let peaks = m.record.force_peaks(4);
     assert!(peaks[3] < 0.01 * peaks[0], "{peaks:?}");
+}
+
+/// Issue 19's stability check with little dissipation: the half-full truck tank pushed
+/// from rest by a hard load, held, and let go; once the forcing ends the sloshing
+/// energy must never grow (the liquid has nothing to draw it from), and the liquid
+/// must stay healthy. On the coarse 4 × 2 × 2 mesh at fluid.fmu's 10 ms step, so that
+/// it costs seconds.
+fn hard_release(axis: SloshAxis, acceleration: f64, hold: f64) -> ReleaseRecord {
+    let (setup, _) = setup(TankShape::truck(), 0.5, [4, 2, 2], 0.0);
+    let setup = AncfSetup { step: 0.01, ..setup };
+    let run =
+        Release { setup, axis, acceleration, hold, from_rest: true, duration: 6.0, interval: 0.01 };
+    let record = run.run().unwrap();
+    eprintln!(
+        "{axis:?} {acceleration} m/s² for {hold} s: sloshing energy at the release {:.1} J, \
+         growth after it {:.2e}; det J ≥ {:.4}; |volume error| ≤ {:.1e}",
+        record.sloshing_energy()[0].1,
+        record.energy_growth(),
+        record.min_det(),
+        record.max_volume_error()
+    );
+    record
+}
+
+/// A 1 g lateral step on, held 1 s (the liquid runs up the wall, its surface towards
+/// 45°), and off. Measured: sloshing energy 13,342 J at the release, its largest rise
+/// after it 1.30e-4 of that (1.7 J: the contact's pressure ripple); det J ≥ 0.9707;
+/// |volume error| ≤ 9.5e-5. 20 s of one core in release (both tests: 38 s).
+#[test]
+fn energy_never_grows_after_a_1g_lateral_step() {
+    let r = hard_release(SloshAxis::Lateral, STANDARD_GRAVITY, 1.0);
+    assert!(r.energy_growth() < 2e-4, "{}", r.energy_growth());
+    assert!(r.min_det() > 0.97, "{}", r.min_det());
+    assert!(r.max_volume_error() < 1e-4, "{}", r.max_volume_error());
+}
+
+/// A braking-like pulse: 0.5 g deceleration held 2.5 s (the surge reaches the front
+/// head), then none. Measured: sloshing energy 12,237 J at the release, never rising
+/// after it (growth 0); det J ≥ 0.9652; |volume error| ≤ 6.6e-5.
+#[test]
+fn energy_never_grows_after_a_braking_pulse() {
+    let r = hard_release(SloshAxis::Longitudinal, -0.5 * STANDARD_GRAVITY, 2.5);
+    assert!(r.energy_growth() < 1e-6, "{}", r.energy_growth());
+    assert!(r.min_det() > 0.965, "{}", r.min_det());
+    assert!(r.max_volume_error() < 7e-5, "{}", r.max_volume_error());
 }
