@@ -59,11 +59,16 @@ MANEUVERS = {
 
 # The thesis's ANCF/FFR truck mesh (Sec. 4.6.2): 112 elements, 1,350 coordinates.
 FFR_MESH = {"mesh.n[1]": 14, "mesh.n[2]": 4, "mesh.n[3]": 2}
+# The thesis's Coulomb wall (Sec. 3.3.1), fluid.fmu's default before issue 19: the rows
+# with it show what the sliding wall changed.
+THESIS_WALL = {"contact.friction": 0.5}
 
 # (label, fidelity, start values over the thesis mesh's defaults, communication step [s])
 VARIANTS = [
     ("ancf 6x4x2, h 10 ms", "ancf", {}, STEP),
     ("ancf 6x4x2, h 10 ms, kept matrix", "ancf", {"solver.reuse_jacobian": True}, STEP),
+    ("ancf 6x4x2, h 10 ms, kept matrix, friction 0.5", "ancf",
+     {"solver.reuse_jacobian": True, **THESIS_WALL}, STEP),
     ("ancf 6x4x2, h 10 ms, kept matrix, tolerance 1e-8", "ancf",
      {"solver.reuse_jacobian": True, "solver.tolerance": REFERENCE_TOLERANCE}, STEP),
     ("ancf 6x4x2, h 20 ms", "ancf", {"solver.step": 0.02}, STEP),
@@ -71,12 +76,15 @@ VARIANTS = [
     ("ancf 4x2x2, h 10 ms", "ancf", {"mesh.n[1]": 4, "mesh.n[2]": 2, "mesh.n[3]": 2}, STEP),
     ("modal, 80 modes", "ancf", {"liquid.modes": 80}, STEP),
     ("modal, 80 modes, H 50 ms", "ancf", {"liquid.modes": 80}, 0.05),
+    ("modal, 80 modes, friction 0.5", "ancf", {"liquid.modes": 80, **THESIS_WALL}, STEP),
     ("modal, 40 modes", "ancf", {"liquid.modes": 40}, STEP),
     ("modal, 20 modes", "ancf", {"liquid.modes": 20}, STEP),
     ("modal, 10 modes", "ancf", {"liquid.modes": 10}, STEP),
     ("ancf-ffr 14x4x2", "ancf-ffr", FFR_MESH, STEP),
     ("ancf-ffr 14x4x2, kept matrix", "ancf-ffr", {**FFR_MESH, "solver.reuse_jacobian": True},
      STEP),
+    ("ancf-ffr 14x4x2, kept matrix, friction 0.5", "ancf-ffr",
+     {**FFR_MESH, "solver.reuse_jacobian": True, **THESIS_WALL}, STEP),
     ("ancf-ffr 14x4x2, 80 modes", "ancf-ffr", {**FFR_MESH, "liquid.modes": 80}, STEP),
     ("rigid", "rigid", {}, STEP),
 ]
@@ -84,8 +92,8 @@ VARIANTS = [
 
 # Variants a maneuver leaves out: the braking's 20 ms run costs 9 min, and 10 and 20 ms
 # gave identical lane changes; the stiffened ANCF/FFR liquid is measured on the lane change.
-SKIP = {"braking": {"ancf 6x4x2, h 20 ms", "ancf-ffr 14x4x2",
-                    "ancf-ffr 14x4x2, kept matrix", "ancf-ffr 14x4x2, 80 modes"}}
+SKIP = {"braking": {"ancf 6x4x2, h 20 ms", "ancf-ffr 14x4x2", "ancf-ffr 14x4x2, kept matrix",
+                    "ancf-ffr 14x4x2, kept matrix, friction 0.5", "ancf-ffr 14x4x2, 80 modes"}}
 
 
 def errors(result, reference, measures):
@@ -145,8 +153,18 @@ def main():
     path = pathlib.Path(table_path)
     path.parent.mkdir(parents=True, exist_ok=True)
     path.write_text(table + "\n")
+    front = pareto(points[1:])
+    print(f"on the Pareto front of wall time and RMS {measures[1][0]} error: {'; '.join(front)}")
     title = f"{args.maneuver.replace('_', ' ').capitalize()}, prescribed motion; reference: {runs[0][0]}"
     plot(points[1:], pathlib.Path(plot_path), title, stop, measures[1][0])
+
+
+def pareto(points):
+    """The labels of the (label, wall time, error) points that no other point beats in both
+    wall time and error, fastest first."""
+    return [label for label, wall, error in sorted(points, key=lambda p: p[1])
+            if not any(w <= wall and e <= error and (w, e) != (wall, error)
+                       for _, w, e in points)]
 
 
 def plot(points, path, title, stop, force):
