@@ -122,30 +122,32 @@ def truck_tank_under_lateral_load(fmu_path, modes):
 def test_ancf_truck_tank_carries_its_weight_and_a_lateral_load(fmu_path):
     """Held by penalty contact, the tank's liquid at rest carries the rigid liquid's
     weight (to the mesh volume's 6.6e-5); under the lateral load it sloshes about the rigid
-    liquid's -m a: the mean lateral force over the hold is within 0.9 %, and the liquid
-    leans against the acceleration."""
+    liquid's -m a: the mean lateral force over the hold is within 0.3 % (two periods of a
+    lightly damped slosh: measured 0.20 %), and the liquid leans against the acceleration
+    (measured: its centre of mass 1.76 cm off centre on average over the hold)."""
     ancf, weight_error, mean, load, hold = truck_tank_under_lateral_load(fmu_path, 0)
     print(f"ancf truck tank: weight error {weight_error:.1e}; lateral force over the hold "
           f"{ancf['wrench.f[2]'][hold].min():.0f}..{ancf['wrench.f[2]'][hold].max():.0f} N, mean "
           f"{mean:.1f} N vs -m a = {load:.1f} N; centre of mass y "
           f"{ancf['liquid.com[2]'][hold].mean() * 100:.2f} cm; min det J {ancf['liquid.min_det_j'].min():.4f}")
     assert abs(weight_error) < 7e-5
-    assert abs(mean / load - 1) < 0.009  # measured 0.85 %: two periods of a lightly damped slosh
+    assert abs(mean / load - 1) < 0.003  # measured 0.20 % (0.85 % with the thesis's sticky wall)
     assert ancf["liquid.com[2]"][hold].mean() < -0.01
     assert ancf["liquid.min_det_j"].min() > 0.99
 
 
 def test_modal_truck_tank_carries_its_weight_and_a_lateral_load(fmu_path):
     """The same with the liquid reduced to its 20 lowest modes (liquid.modes). Measured:
-    weight 6.6e-5 (the mesh volume), mean force within 0.056 %. The liquid leans against
-    the acceleration, but by 0.47 cm against the continuum's 1.24 cm: the linearized stick
-    friction at the wall damps the slow lean (docs/validation.md)."""
+    weight 6.6e-5 (the mesh volume), mean force within 0.19 % of -m a (the continuum's
+    0.20 %: the same slosh over the same two periods, -2685.5 N against its -2685.8 N),
+    and the liquid leans as the continuum does, 1.76 cm. (With the thesis's Coulomb wall
+    its linearization held the liquid at zero slip: 0.47 cm against 1.24 cm.)"""
     result, weight_error, mean, load, hold = truck_tank_under_lateral_load(fmu_path, 20)
     print(f"modal truck tank: weight error {weight_error:.1e}; mean lateral force {mean:.1f} N "
           f"vs -m a = {load:.1f} N; centre of mass y {result['liquid.com[2]'][hold].mean() * 100:.2f} cm")
     assert abs(weight_error) < 7e-5
-    assert abs(mean / load - 1) < 6e-4
-    assert result["liquid.com[2]"][hold].mean() < -0.004
+    assert abs(mean / load - 1) < 2e-3
+    assert result["liquid.com[2]"][hold].mean() < -0.017
 
 
 def test_ancf_lane_change_from_a_csv_agrees_with_the_rust_run(fmu_path, tmp_path):
@@ -156,7 +158,7 @@ def test_ancf_lane_change_from_a_csv_agrees_with_the_rust_run(fmu_path, tmp_path
     fmu-fluid/examples/prescribed_motion.rs drives AncfLiquid directly from the same CSV,
     sampled as fmpy samples it (linear interpolation at each communication point, held over
     the step). From 0.9 s, just before the lateral motion, to 2.4 s, past the first peak
-    of the lateral force (9.3 kN at 2.02 s). Same inputs to the bit and the same code: every
+    of the lateral force (10.5 kN at 2.11 s). Same inputs to the bit and the same code: every
     output agrees exactly (measured: a difference of 0 in all twelve); the bound is
     rounding on the scale of each output. Sampling the CSV without fmpy's interpolation
     (the row before each point held) fails it at 2.9e-3. The two runs go at once: 22 s of
