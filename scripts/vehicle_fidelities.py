@@ -1,8 +1,9 @@
 #!/usr/bin/env python3
 """The thesis's Table 4.3 analogue (issue 6): the truck's lane change (Sec. 2.9.2, 4.6.2)
 coupled by the master to fluid.fmu as the rigid liquid, the modal liquid (80 modes), the
-ANCF/FFR liquid (112 elements) and the full ANCF liquid (48 elements), and the same ANCF
-scene run monolithically (the truck and the liquid as one system: the reference), one
+ANCF/FFR liquid (112 elements) and the full ANCF liquid (48 elements, also with the
+thesis's Coulomb wall, contact.friction = 0.5, from a copy of its scene written to out/),
+and the same ANCF scene run monolithically (the truck and the liquid as one system: the reference), one
 after the other on this machine.
 Prints the wall time of each and its ratio to the rigid run's, and the largest
 difference of the tire normal and lateral forces and of the liquid's lateral centre of
@@ -16,6 +17,7 @@ Writes the table as markdown to --table.
 
 import argparse
 import pathlib
+import re
 import subprocess
 import sys
 import time
@@ -33,12 +35,33 @@ SCENES = [  # (label, scene, output CSV, extra master arguments); the last is th
      "out/truck_lane_change_ancf_ffr.csv", []),
     ("ANCF liquid, 48 elements", "scenes/truck_lane_change_ancf.toml",
      "out/truck_lane_change_ancf.csv", []),
+    ("ANCF liquid, 48 elements, friction 0.5 (the thesis's wall)",
+     "out/truck_lane_change_ancf_friction.toml", "out/truck_lane_change_ancf_friction.csv",
+     ["--csv", "out/truck_lane_change_ancf_friction.csv"]),
     ("ANCF liquid, monolithic", "scenes/truck_lane_change_ancf.toml",
      "out/truck_lane_change_ancf_monolithic.csv",
      ["--monolithic", "--csv", "out/truck_lane_change_ancf_monolithic.csv"]),
 ]
 TIRES = ["vehicle.tire.normal[1]", "vehicle.tire.normal[2]", "vehicle.tire.normal[3]",
          "vehicle.tire.normal[6]", "vehicle.tire.lateral[1]", "vehicle.tire.lateral[3]"]
+
+
+def scene_copy(scene, copy, fluid_parameters="", stop=None):
+    """Writes `copy` (under out/, beside scenes/, so that the scene's relative paths still
+    hold): `scene` with the lines `fluid_parameters` added to fluid.fmu's parameters and
+    the end time set to `stop` [s] if given."""
+    text = (ROOT / scene).read_text()
+    fluid = text.index('name = "fluid"')
+    block = text.index("[fmu.parameters]\n", fluid) + len("[fmu.parameters]\n")
+    text = text[:block] + fluid_parameters + text[block:]
+    if stop is not None:
+        text = re.sub(r"(?m)^stop = .*$", f"stop = {stop}", text)
+    (ROOT / copy).parent.mkdir(parents=True, exist_ok=True)
+    (ROOT / copy).write_text(text)
+
+
+# The thesis's Coulomb wall (Sec. 3.3.1), fluid.fmu's default before issue 19.
+THESIS_WALL = '"contact.friction" = 0.5\n'
 
 
 def run(master, scene, extra):
@@ -71,6 +94,8 @@ def main():
         subprocess.run(["cargo", "build", "--release", "-q", "-p", "master"], check=True,
                        cwd=ROOT)
         args.master = str(ROOT / "target/release/master")
+    scene_copy("scenes/truck_lane_change_ancf.toml", "out/truck_lane_change_ancf_friction.toml",
+               THESIS_WALL)
     walls = []
     for label, scene, _, extra in SCENES:
         walls.append(run(args.master, scene, extra))
