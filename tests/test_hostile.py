@@ -194,7 +194,7 @@ def test_a_huge_string_is_not_echoed_whole(sandbox, master):
 
 @pytest.mark.parametrize("parameters, words", [
     ("fill = 1.5", ["fmu[1].parameters.fill", "fluid.fill: 1.5 is outside its declared range [0, 1]"]),
-    ("fidelity = 99", ["fmu[1].parameters.fidelity", "99 is not an item of Fidelity (rigid = 1, ancf = 2, ancf-ffr = 3)"]),
+    ("fidelity = 99", ["fmu[1].parameters.fidelity", "99 is not an item of Fidelity (rigid = 1, ancf = 2, ancf-ffr = 3, quasi-static = 4, pendulum = 5)"]),
     ('"tank.radius" = 1e200', ["1e200 is outside its declared range [0.01, 100]"]),
     ('"tank.radius" = 1e-200', ["is outside its declared range [0.01, 100]"]),
     ("density = 1e308", ["outside its declared range [1, 20000]"]),

@@ -226,7 +226,7 @@ BAD_PARAMETERS = {
     "box height 0": ({"tank.shape": 3, "tank.height": 0.0}, "fmi2SetReal", "'tank.height' = 0 m is outside its range [0.01, 100]"),
     "shape 7": ({"tank.shape": 7}, "fmi2SetInteger", "'tank.shape' = 7 is not one of its allowed values"),
     "shape 0": ({"tank.shape": 0}, "fmi2SetInteger", "'tank.shape' = 0 is not one of its allowed values"),
-    "fidelity 4": ({"fidelity": 4}, "fmi2SetInteger", "'fidelity' = 4 is not one of its allowed values"),
+    "fidelity 6": ({"fidelity": 6}, "fmi2SetInteger", "'fidelity' = 6 is not one of its allowed values"),
     "ancf tolerance 0": ({"fidelity": 2, "solver.tolerance": 0.0}, "fmi2ExitInitializationMode", "solver.tolerance = 0: need 0 < tolerance <= 1e-2"),
     "ancf tolerance 0.5": ({"fidelity": 2, "solver.tolerance": 0.5}, "fmi2SetReal", "'solver.tolerance' = 0.5 is outside its range [0, 0.01]"),
     "ancf-ffr hourglass -1": ({"fidelity": 3, "liquid.hourglass_penalty": -1.0}, "fmi2SetReal", "'liquid.hourglass_penalty' = -1 Pa is outside its range [0, inf]"),

@@ -108,10 +108,10 @@ def test_the_copy_starts_and_resets_to_its_new_defaults(ancf_copy, tmp_path):
 
 
 @pytest.mark.parametrize("assignment, words", [
-    ("fidelity=cfd", 'fidelity: "cfd" is not an item of Fidelity (rigid, ancf, ancf-ffr)'),
+    ("fidelity=cfd", 'fidelity: "cfd" is not an item of Fidelity (rigid, ancf, ancf-ffr, quasi-static, pendulum)'),
     ("fill=2", "fill: 2 is outside its declared range [0, 1]"),
     ("fill=nan", "fill: NaN is not a finite number"),
-    ("fidelity=9", "fidelity: 9 is not an item of Fidelity (rigid = 1, ancf = 2, ancf-ffr = 3)"),
+    ("fidelity=9", "fidelity: 9 is not an item of Fidelity (rigid = 1, ancf = 2, ancf-ffr = 3, quasi-static = 4, pendulum = 5)"),
     ("mesh.n[1]=1.5", "mesh.n[1]: expected an integer (Integer), found float"),
     ("liquid.mass=2", "liquid.mass has causality calculatedParameter"),
     ("wrench.f[1]=1", "wrench.f[1] has causality output"),

@@ -396,7 +396,7 @@ fn values_steps_and_outputs_are_checked_before_the_run() {
         &error(&text),
         "fidelity",
         "fmu[1].parameters.fidelity",
-        &["99 is not an item of Fidelity (rigid = 1, ancf = 2, ancf-ffr = 3)"],
+        &["99 is not an item of Fidelity (rigid = 1, ancf = 2, ancf-ffr = 3, quasi-static = 4, pendulum = 5)"],
     );
     // An Integer's range (0 is the default mesh since issue 20: [0, 64]).
     let text = with_parameters("\"mesh.n[1]\" = 65");
