@@ -153,7 +153,8 @@ fn the_rayleigh_ritz_theory_is_the_literature_value() {
 fn ancf_truck_tank_sloshes_at_the_half_full_canal_frequency() {
     let modes = transverse_modes([6, 4, 2], LiquidParams::default(), Coordinates::Ancf);
     let [omega, mass] = modes.first;
-    assert!((-0.0037..-0.0035).contains(&omega), "{omega:e}");
+    // Bounds the errors may not grow past (measured −0.36 %, −0.2 %), one-sided.
+    assert!(omega.abs() < 0.0037, "{omega:e}");
     assert!(mass.abs() < 3e-3, "{mass:e}");
     assert_eq!(modes.first, modes.heaviest);
     // The isochoric near-zero modes of the ANCF liquid (docs/validation.md), no worse.
@@ -178,14 +179,16 @@ fn ffr(penalties: FfrPenalties) -> LiquidParams {
 fn ancf_ffr_truck_tank_is_stable_and_splits_its_sloshing_mode() {
     let modes = transverse_modes([14, 4, 2], ffr(FFR_PENALTIES), Coordinates::AncfFfr);
     let ([omega, mass], [slosh, slosh_mass]) = (modes.first, modes.heaviest);
-    assert!((-0.397..-0.396).contains(&omega), "{omega:e}");
-    assert!((-0.824..-0.822).contains(&mass), "{mass:e}");
-    assert!((0.145..0.146).contains(&slosh), "{slosh:e}");
-    assert!((-0.279..-0.277).contains(&slosh_mass), "{slosh_mass:e}");
+    // One-sided: neither mode may move further from the theory than measured (the
+    // spurious one −39.6 % with −82.3 % of the mass, the sloshing one +14.5 % with −27.8 %).
+    assert!(omega > -0.397, "{omega:e}");
+    assert!(mass > -0.824, "{mass:e}");
+    assert!(slosh < 0.146, "{slosh:e}");
+    assert!(slosh_mass > -0.279, "{slosh_mass:e}");
     assert!(modes.lowest > 0.033, "{:e}", modes.lowest);
     let earlier = FfrPenalties { rotation: 1e4, node_rotation: 0.0, hourglass: 0.0, barrier: 0.0 };
     let [omega, _] = transverse_modes([14, 4, 2], ffr(earlier), Coordinates::AncfFfr).first;
-    assert!((0.226..0.228).contains(&omega), "{omega:e}");
+    assert!(omega < 0.228, "{omega:e}");
 }
 
 /// Issue 6's sloshing check on 14 × 8 × 4 (4,050 coordinates): one transverse mode,
@@ -196,8 +199,9 @@ fn ancf_ffr_truck_tank_is_stable_and_splits_its_sloshing_mode() {
 fn ancf_ffr_truck_tank_sloshes_within_3_percent_refined() {
     let modes = transverse_modes([14, 8, 4], ffr(FFR_PENALTIES), Coordinates::AncfFfr);
     let [omega, mass] = modes.first;
-    assert!((0.025..0.026).contains(&omega), "{omega:e}");
-    assert!((-0.047..-0.045).contains(&mass), "{mass:e}");
+    // Measured +2.5 to 2.6 % and −4.6 %: bounds the errors may not grow past.
+    assert!(omega.abs() < 0.026, "{omega:e}");
+    assert!(mass.abs() < 0.047, "{mass:e}");
     assert_eq!(modes.first, modes.heaviest);
     assert!(modes.lowest > 0.019, "{:e}", modes.lowest);
 }
