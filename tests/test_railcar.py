@@ -1,8 +1,9 @@
 """railcar.fmu from the outside, through fmpy: the validator, the committed description,
 the static wheel loads against the weight, car 2's inert ports with one car, a bad
-track or profile file refused naming its line, bit-identical FMU states, and the
-directional derivative of the accelerations. Runs are a few tenths of a second of
-simulated time (each costs about half a second of wall time per simulated second)."""
+track or profile file refused naming its line, bit-identical FMU states, the balance
+speed in the track frame, and the directional derivative of the accelerations. Runs are
+a few tenths of a second of simulated time (each costs about half a second of wall time
+per simulated second), but the balance speed's 9.2 s (3.5 s of CPU)."""
 
 from __future__ import annotations
 
@@ -168,6 +169,43 @@ def test_a_restored_state_replays_bit_for_bit(new_railcar):
     other.fmu.setFMUstate(other.fmu.deSerializeFMUstate(blob))
     assert np.array_equal(run(other, t), first)
     s.fmu.freeFMUstate(state)
+
+
+# ---- the track frame: the balance speed ----
+
+def turned(q, v):
+    """v turned by the unit quaternion q (scalar first)."""
+    w, u = q[0], np.asarray(q[1:])
+    return v + 2.0 * np.cross(u, np.cross(u, v) + w * v)
+
+
+def test_balance_speed_in_the_track_frame(new_railcar):
+    """Thesis Sec. 3.6.1, issue 22: in Table 3.1's 3 degree curve (R = 582.13 m, h = 3 in,
+    G = 1.435 m) at V = sqrt(g R h / G) = 62.69 km/h the payload's outward inertia
+    equals the lateral component of its gravity within 1 %, both along the banked
+    track plane's lateral axis (car[1].track.q), with the rigid water welded in; means
+    over the curve's body (stations 100 to 175 m). The bank there is -asin(h/G)."""
+    r, h, gauge = 5729.58 * 0.3048 / 3.0, 3.0 * 0.0254, 1.435
+    s = new_railcar("balance").initialize({"payload": 2, "maneuver.speed": np.sqrt(G * r * h / gauge)})
+    names = ([car(1, "station"), car(1, "track.bank")] + [car(1, f"track.q[{i}]") for i in range(1, 5)]
+             + [car(1, f"tank.a[{i}]") for i in range(1, 4)])
+    x = s.get(names)
+    assert x[1] == 0.0 and np.array_equal(x[2:6], [1.0, 0.0, 0.0, 0.0])  # tangent track, heading +x
+    t, inertia, gravity, banks = 0.0, [], [], []
+    while x[0] <= 175.0:
+        s.fmu.doStep(t, 0.01)
+        t += 0.01
+        x = s.get(names)
+        if x[0] > 100.0:
+            lateral = turned(x[2:6], np.array([0.0, 1.0, 0.0]))
+            inertia.append(x[6:9] @ lateral)
+            gravity.append(np.array([0.0, 0.0, -G]) @ lateral)
+            banks.append(x[1])
+    assert np.max(np.abs(np.array(banks) + np.arcsin(h / gauge))) < 1e-12  # measured 0
+    # Measured 0.99530 (the issue asks 1 %): cos(bank) = 0.9986 of it is the thesis's
+    # sin(bank) = h/G standing in for tan; the rest the body's sway after the spiral.
+    ratio = np.mean(inertia) / np.mean(gravity)
+    assert abs(ratio - 1.0) < 5e-3, ratio
 
 
 # ---- directional derivatives ----

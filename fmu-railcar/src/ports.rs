@@ -27,6 +27,8 @@ pub struct CarVrs {
     pub speed: u32,
     pub lateral: u32,
     pub brake_force: u32,
+    pub track_bank: u32,
+    pub track_q: [u32; 4],
     pub wheelsets: Vec<WheelsetVrs>,
 }
 
@@ -57,6 +59,7 @@ pub struct Ports {
     pub coupler_damping: u32,
     pub step: u32,
     pub rho_inf: u32,
+    pub reuse_jacobian: u32,
     pub car: Vec<CarVrs>,
     pub coupler_force: u32,
     pub traction_force: u32,
@@ -87,6 +90,13 @@ fn car(t: &VariableTable, k: usize) -> Result<CarVrs, String> {
         speed: real(&format!("{c}.speed"))?,
         lateral: real(&format!("{c}.lateral"))?,
         brake_force: real(&format!("{c}.brake.force"))?,
+        track_bank: real(&format!("{c}.track.bank"))?,
+        track_q: [
+            real(&format!("{c}.track.q[1]"))?,
+            real(&format!("{c}.track.q[2]"))?,
+            real(&format!("{c}.track.q[3]"))?,
+            real(&format!("{c}.track.q[4]"))?,
+        ],
         wheelsets,
     })
 }
@@ -122,6 +132,7 @@ impl Ports {
             coupler_damping: real("coupler.damping")?,
             step: real("solver.step")?,
             rho_inf: real("solver.rho_inf")?,
+            reuse_jacobian: t.find_boolean("solver.reuse_jacobian")?,
             car: (1..=MAX_CARS).map(|k| car(t, k)).collect::<Result<_, _>>()?,
             coupler_force: real("coupler.force")?,
             traction_force: real("traction.force")?,

@@ -126,8 +126,13 @@ impl RailcarRun {
     ) -> Result<RailcarRun, ModelError> {
         let p = ports();
         let params = train_params(values, &static_loads)?;
-        let solver = Solver::new(values.real[p.step as usize], values.real[p.rho_inf as usize])
-            .map_err(|e| invalid(format!("solver.step, solver.rho_inf: {e}")))?;
+        let (step, rho_inf) = (values.real[p.step as usize], values.real[p.rho_inf as usize]);
+        let solver = if values.boolean[p.reuse_jacobian as usize] {
+            Solver::reusing_jacobian(step, rho_inf)
+        } else {
+            Solver::new(step, rho_inf)
+        }
+        .map_err(|e| invalid(format!("solver.step, solver.rho_inf: {e}")))?;
         let train = Train::new(params.clone()).map_err(|e| invalid(format!("the train: {e}")))?;
         let state = train.initial_state();
         let run = RailRun::resume(train, solver.clone(), state.clone());
@@ -209,6 +214,9 @@ impl RailcarRun {
         let t0 = self.state.t;
         let t_end = step.t + step.h - origin;
         let run = self.rail()?;
+        // Every step from a fresh Newton matrix (solver.reuse_jacobian keeps it over
+        // the sub-steps only): the step is a function of its start state and inputs.
+        run.forget_matrix();
         for (k, w) in wrenches.iter().enumerate() {
             Self::apply(run, w);
             let target = if k + 1 == n { t_end } else { t0 + step.h * (k + 1) as f64 / n as f64 };
@@ -327,7 +335,11 @@ fn write_train(out: &TrainOutput, motions: &[TankMotion], values: &mut Values) {
             }
             _ => {
                 vrs.tank.write(&TankMotion::at_rest(), &mut values.real);
-                write_car(vrs, &Default::default(), values);
+                let at_rest = vehicle::rail::run::CarOutput {
+                    track_q: TankMotion::at_rest().q,
+                    ..Default::default()
+                };
+                write_car(vrs, &at_rest, values);
             }
         }
     }
@@ -342,6 +354,10 @@ fn write_car(vrs: &CarVrs, car: &vehicle::rail::run::CarOutput, values: &mut Val
     set(vrs.speed, car.speed);
     set(vrs.lateral, car.tank_lateral);
     set(vrs.brake_force, car.brake_force);
+    set(vrs.track_bank, car.track_bank);
+    for (&vr, &x) in vrs.track_q.iter().zip(car.track_q.iter()) {
+        set(vr, x);
+    }
     for (ws_vrs, ws) in vrs.wheelsets.iter().zip(&car.wheelsets) {
         set(ws_vrs.lateral, ws.lateral);
         set(ws_vrs.yaw, ws.yaw);

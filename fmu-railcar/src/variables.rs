@@ -43,6 +43,11 @@ pub const PAYLOAD_RIGID_WATER: i32 = 2;
 pub const SOLVER_STEP: f64 = 2e-3;
 /// ρ∞ of generalized-alpha: 0.8, the project's default (fmu-vehicle).
 pub const SOLVER_RHO_INF: f64 = 0.8;
+/// Newton matrix kept across the sub-steps of a communication step (a fresh one at
+/// each step's start, docs/railcar.md "Speed"): the rigid curving scene cut to 10 s
+/// took 9.2 s of CPU instead of 15.8 s, its outputs within 3.9e-4 of their largest
+/// values (one sample at a flange strike's onset; the median difference 0.004 N).
+pub const SOLVER_REUSE_JACOBIAN: bool = true;
 
 /// Station of the lead car's centre at the start [m]: 15 m, on the first tangent of
 /// Table 3.1 with the whole car on it (railcar.md K4).
@@ -149,6 +154,7 @@ fn parameters() -> Vec<Var> {
         bounded("coupler.damping", "Coupler damping (thesis: 200 kN.s/m)", "N.s/m", c.damping, 0.0, 1e9),
         bounded("solver.step", "Internal step of the implicit generalized-alpha integrator (at most; communication steps are met exactly)", "s", SOLVER_STEP, 1e-5, 0.1),
         bounded("solver.rho_inf", "Spectral radius at infinity of generalized-alpha", "", SOLVER_RHO_INF, 0.0, 1.0),
+        boolean("solver.reuse_jacobian", "Keep the Newton matrix from sub-step to sub-step within a communication step (each step starts from a fresh one, so restored states replay bit for bit); false: a fresh matrix every sub-step", SOLVER_REUSE_JACOBIAN),
     ]
 }
 
@@ -195,7 +201,16 @@ fn car_outputs(k: usize) -> Vec<Var> {
         Var::output(leak(format!("car[{k}].speed")), leak(format!("Car {k}: speed of the car body along the track")), "m/s", Depends::Nothing),
         Var::output(leak(format!("car[{k}].lateral")), leak(format!("Car {k}: lateral offset of the tank origin from the track centre line, in the track plane, left positive")), "m", Depends::Nothing),
         Var::output(leak(format!("car[{k}].brake.force")), leak(format!("Car {k}: braking force of its four wheelsets")), "N", Depends::Nothing),
+        Var::output(leak(format!("car[{k}].track.bank")), leak(format!("Car {k}: bank of the track at the car's station, the roll of the track plane about the track's direction of travel, right-handed: -asin(h/G), negative where the right rail is raised (Table 3.1's left-hand curve)")), "rad", Depends::Nothing),
     ];
+    for (i, part) in ["w", "x", "y", "z"].into_iter().enumerate() {
+        v.push(Var::output(
+            leak(format!("car[{k}].track.q[{}]", i + 1)),
+            leak(format!("Car {k}: orientation quaternion of the track frame at the car's station, {part} (scalar first, track to world; axes: along the track, left in the banked track plane, normal to it)")),
+            "",
+            Depends::Nothing,
+        ));
+    }
     for j in 1..=WHEELSETS {
         let ws = format!("car[{k}].wheelset[{j}]");
         v.push(Var::output(leak(format!("{ws}.lateral")), leak(format!("Car {k}, wheelset {j} (from the front): lateral displacement from the track centre line, left positive")), "m", Depends::Nothing));

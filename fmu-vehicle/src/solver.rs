@@ -8,6 +8,12 @@
 //! a restored state bit for bit like the one that produced it. A clone therefore
 //! carries the parameters only, and rebuilds the integrator (a symbolic analysis of a
 //! tiny pattern) on its first use.
+//!
+//! [`Solver::reusing_jacobian`] keeps the Newton matrix from sub-step to sub-step
+//! (while Newton contracts fast) until the caller's next [`Solver::invalidate`]. A
+//! caller that invalidates at the start of every communication step keeps the
+//! replay bit for bit: each step then starts from a fresh matrix, a function of the
+//! state it starts from, whatever ran before (railcar.fmu).
 
 use dynamics::{Error, GeneralizedAlpha, InitReport, NewtonParams, Params, Report, State, System};
 
@@ -35,15 +41,27 @@ impl Solver {
     /// Generalized-alpha with internal step `step` [s] and spectral radius at infinity
     /// `rho_inf`; fails with a message naming the field if either is out of range.
     pub fn new(step: f64, rho_inf: f64) -> Result<Solver, Error> {
+        Self::with_reuse(step, rho_inf, false)
+    }
+
+    /// As [`Solver::new`], but the Newton matrix of a sub-step is kept for the next
+    /// ones until [`Solver::invalidate`] (see the module doc): what a caller that
+    /// invalidates at every communication step's start may use.
+    pub fn reusing_jacobian(step: f64, rho_inf: f64) -> Result<Solver, Error> {
+        Self::with_reuse(step, rho_inf, true)
+    }
+
+    fn with_reuse(step: f64, rho_inf: f64, reuse_jacobian: bool) -> Result<Solver, Error> {
         let params = Params {
             h: step,
             // Ten halvings below the nominal step: a linear vehicle only fails Newton on
             // non-finite values, which smaller steps do not cure, so give up early.
             h_min: step / 1024.0,
             rho_inf,
-            // Bitwise replay of restored FMU states (see the module comment). The
-            // price is one factorization per sub-step, negligible for a vehicle.
-            reuse_jacobian: false,
+            // Without reuse, bitwise replay of restored FMU states (see the module
+            // comment); the price is one factorization per sub-step, negligible for
+            // the truck, half the rail car's step (its contacts' tangent).
+            reuse_jacobian,
             // Absolute, not relative, on the coordinates: a vehicle's position grows
             // along the road (170 m after 7 s), and rtol |q| would let Newton stop with
             // accelerations off by Δq/(βh²) ~ 1e-2 m/s² — noise a strongly coupled master
@@ -58,7 +76,8 @@ impl Solver {
     /// Drops what the integrator keeps between calls but its structure (a kept
     /// factorization): it then continues any state as a freshly built one would, at
     /// the cost of no symbolic analysis (for a model that reuses one run's integrator
-    /// for another state, railcar.fmu's spare trains).
+    /// for another state, railcar.fmu's spare trains; and at every communication
+    /// step's start with [`Solver::reusing_jacobian`]).
     pub fn invalidate(&mut self) {
         if let Some(i) = self.integrator.as_mut() {
             i.invalidate();

@@ -12,9 +12,11 @@
 use dynamics::multibody::rotation;
 use dynamics::port::{TankMotion, Wrench};
 use dynamics::{Report, State};
-use nalgebra::{Vector3, Vector4};
+use nalgebra::{Matrix3, Rotation3, UnitQuaternion, Vector3, Vector4};
 
 use super::car::{Train, TrainParams};
+#[cfg(doc)]
+use super::track::TrackFrame;
 use super::wheelset::{PatchForce, WheelsetForces, WheelsetGeometry, SIDES};
 use crate::solver::Solver;
 
@@ -98,6 +100,10 @@ pub struct CarOutput {
     pub wheelsets: [WheelsetOutput; 4],
     /// Braking force of the car [N] (its wheelsets' torques over r₀).
     pub brake_force: f64,
+    /// The track frame at the car's station: its bank [rad] ([`TrackFrame::bank`])
+    /// and its orientation quaternion (scalar first, track to world).
+    pub track_bank: f64,
+    pub track_q: Vector4<f64>,
 }
 
 /// The whole train at a state.
@@ -163,6 +169,14 @@ impl RailRun {
     /// is dropped).
     pub fn continue_from(&mut self, state: &State) {
         self.state.clone_from(state);
+        self.solver.invalidate();
+    }
+
+    /// Forgets the Newton matrix the integrator keeps: the next sub-step starts from a
+    /// fresh one, as after [`RailRun::continue_from`]. With
+    /// [`Solver::reusing_jacobian`], called at every communication step's start, a
+    /// restored state replays bit for bit.
+    pub fn forget_matrix(&mut self) {
         self.solver.invalidate();
     }
 
@@ -250,6 +264,8 @@ impl RailRun {
                 tank_lateral: tank_frame.normal().dot(&(tank.r - tank_frame.origin)),
                 wheelsets,
                 brake_force,
+                track_bank: frame.bank,
+                track_q: quaternion(&frame.rotation),
             });
         }
         let couplers =
@@ -257,6 +273,13 @@ impl RailRun {
         let traction = if sys.drivers.is_empty() { 0.0 } else { -s.lambda[sys.driver_row(0)] };
         Ok(TrainOutput { t: s.t, cars, couplers, traction })
     }
+}
+
+/// The unit quaternion (scalar first, w ≥ 0) of rotation matrix `m`.
+fn quaternion(m: &Matrix3<f64>) -> Vector4<f64> {
+    let q = UnitQuaternion::from_rotation_matrix(&Rotation3::from_matrix_unchecked(*m));
+    let q = if q.w < 0.0 { -q.into_inner() } else { q.into_inner() };
+    Vector4::new(q.w, q.i, q.j, q.k)
 }
 
 /// The outputs of one wheelset from its geometry and forces.
