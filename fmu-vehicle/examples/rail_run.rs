@@ -3,7 +3,7 @@
 //! time series as CSV:
 //!
 //! ```text
-//! cargo run --release -p fmu-vehicle --example rail_run -- curving 60 [--csv out.csv] [--step 0.001]
+//! cargo run --release -p fmu-vehicle --example rail_run -- curving 60 [--csv out.csv] [--step 0.001] [--reuse] [--stop T]
 //! cargo run --release -p fmu-vehicle --example rail_run -- traction
 //! cargo run --release -p fmu-vehicle --example rail_run -- braking conventional|ecp
 //! ```
@@ -13,6 +13,10 @@
 //! - `traction`: one car from rest, 0.3 m/s² to 20 km/h, for 40 s on tangent track.
 //! - `braking S`: two cars braked from 40 km/h with system S until the lead car is at
 //!   5 km/h, on tangent track.
+//!
+//! `--stop T`: ends the run at T seconds at the latest.
+//! `--reuse`: the Newton matrix kept from sub-step to sub-step and dropped every 10 ms,
+//! as railcar.fmu's `solver.reuse_jacobian` does at each communication step.
 //!
 //! CSV columns: t [s], station [m] and speed [m/s] of the lead car, the tank origin's
 //! lateral offset [m], the leading wheelset's lateral displacement [m] and yaw [rad],
@@ -107,7 +111,20 @@ fn run() -> Result<(), String> {
             _ => BrakeSystem::Conventional,
         };
     }
-    let mut run = RailRun::new(params, step, 0.8).map_err(|e| e.to_string())?;
+    let stop: f64 = flag("--stop")
+        .map_or(Ok(f64::INFINITY), |s| s.parse().map_err(|_| format!("--stop {s}")))?;
+    let reuse = args.iter().any(|a| a == "--reuse");
+    let mut run = if reuse {
+        let train = vehicle::rail::Train::new(params)?;
+        let solver =
+            vehicle::solver::Solver::reusing_jacobian(step, 0.8).map_err(|e| e.to_string())?;
+        let state = train.initial_state();
+        let mut run = RailRun::resume(train, solver, state);
+        run.initialize().map_err(|e| e.to_string())?;
+        run
+    } else {
+        RailRun::new(params, step, 0.8).map_err(|e| e.to_string())?
+    };
     let mut csv = match flag("--csv") {
         Some(p) => Some(std::fs::File::create(&p).map_err(|e| format!("{p}: {e}"))?),
         None => None,
@@ -121,6 +138,9 @@ fn run() -> Result<(), String> {
     let mut peaks = [0.0_f64; 6];
     let mut end = None;
     for i in 1.. {
+        if reuse {
+            run.forget_matrix();
+        }
         if let Err(e) = run.advance_to(i as f64 * 0.01) {
             end = Some(e.to_string());
             break;
@@ -163,11 +183,16 @@ fn run() -> Result<(), String> {
             let line: Vec<String> = row.iter().map(|x| format!("{x:.6e}")).collect();
             writeln!(f, "{}", line.join(",")).map_err(|e| e.to_string())?;
         }
-        if until(&o) {
+        if until(&o) || o.t >= stop - 1e-9 {
             break;
         }
     }
     let wall = t0.elapsed().as_secs_f64();
+    let st = run.solver_stats();
+    println!(
+        "integrator: {} sub-steps ({} rejected), {} Newton iterations, {} residuals, {} factorizations",
+        st.steps, st.rejections, st.newton_iterations, st.residual_evaluations, st.factorizations
+    );
     println!(
         "{}: {} at t = {:.2} s in {wall:.1} s wall ({:.2} s per simulated s, step {step} s); leading wheelset: \
          flange force left {:.0} N, right {:.0} N; L/V left {:.3}, right {:.3}; tank lateral offset up to {:.1} mm; \

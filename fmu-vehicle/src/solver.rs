@@ -15,7 +15,9 @@
 //! replay bit for bit: each step then starts from a fresh matrix, a function of the
 //! state it starts from, whatever ran before (railcar.fmu).
 
-use dynamics::{Error, GeneralizedAlpha, InitReport, NewtonParams, Params, Report, State, System};
+use dynamics::{
+    Error, GeneralizedAlpha, InitReport, NewtonParams, Params, Report, State, Stats, System,
+};
 
 pub struct Solver {
     params: Params,
@@ -86,6 +88,11 @@ impl Solver {
 
     pub fn params(&self) -> &Params {
         &self.params
+    }
+
+    /// The integrator's cumulative counts since it was built (zero before).
+    pub fn stats(&self) -> Stats {
+        self.integrator.as_ref().map_or_else(Stats::default, |i| i.stats())
     }
 
     fn integrator<S: System + ?Sized>(&mut self, sys: &S) -> Result<&mut GeneralizedAlpha, Error> {

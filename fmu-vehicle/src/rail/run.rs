@@ -180,6 +180,12 @@ impl RailRun {
         self.solver.invalidate();
     }
 
+    /// The integrator's cumulative counts (sub-steps, Newton iterations, residuals,
+    /// factorizations).
+    pub fn solver_stats(&self) -> dynamics::Stats {
+        self.solver.stats()
+    }
+
     /// Makes the current state consistent (after changing a load, say).
     pub fn initialize(&mut self) -> Result<(), RailError> {
         let t = self.state.t;
