@@ -179,19 +179,27 @@ fn car_ports(k: usize, wrench: &[&'static str]) -> Vec<Var> {
         ));
     }
     v.extend(out("r", "Position of the tank origin", "m", false));
-    for (i, part) in ["w", "x", "y", "z"].into_iter().enumerate() {
-        v.push(Var::output(
-            leak(format!("car[{k}].tank.q[{}]", i + 1)),
-            leak(format!("Car {k}: orientation quaternion of the tank frame, {part} (scalar first, tank to world)")),
-            "",
-            Depends::Nothing,
-        ));
-    }
+    v.extend(quaternion(
+        &tank("q"),
+        &format!("Car {k}: orientation quaternion of the tank frame"),
+        "scalar first, tank to world",
+    ));
     v.extend(out("v", "Velocity of the tank origin", "m/s", false));
     v.extend(out("w", "Angular velocity of the tank", "rad/s", false));
     v.extend(out("a", "Acceleration of the tank origin", "m/s2", true));
     v.extend(out("dw", "Angular acceleration of the tank", "rad/s2", true));
     v
+}
+
+/// The outputs `{name}[1..4]` of an orientation quaternion: "{what}, w ({note})", x, y, z.
+fn quaternion(name: &str, what: &str, note: &str) -> Vec<Var> {
+    let parts = ["w", "x", "y", "z"].into_iter().enumerate();
+    parts
+        .map(|(i, part)| {
+            let (n, d) = (format!("{name}[{}]", i + 1), format!("{what}, {part} ({note})"));
+            Var::output(leak(n), leak(d), "", Depends::Nothing)
+        })
+        .collect()
 }
 
 /// What a rail engineer reads of car `k`.
@@ -203,14 +211,11 @@ fn car_outputs(k: usize) -> Vec<Var> {
         Var::output(leak(format!("car[{k}].brake.force")), leak(format!("Car {k}: braking force of its four wheelsets")), "N", Depends::Nothing),
         Var::output(leak(format!("car[{k}].track.bank")), leak(format!("Car {k}: bank of the track at the car's station, the roll of the track plane about the track's direction of travel, right-handed: -asin(h/G), negative where the right rail is raised (Table 3.1's left-hand curve)")), "rad", Depends::Nothing),
     ];
-    for (i, part) in ["w", "x", "y", "z"].into_iter().enumerate() {
-        v.push(Var::output(
-            leak(format!("car[{k}].track.q[{}]", i + 1)),
-            leak(format!("Car {k}: orientation quaternion of the track frame at the car's station, {part} (scalar first, track to world; axes: along the track, left in the banked track plane, normal to it)")),
-            "",
-            Depends::Nothing,
-        ));
-    }
+    v.extend(quaternion(
+        &format!("car[{k}].track.q"),
+        &format!("Car {k}: orientation quaternion of the track frame at the car's station"),
+        "scalar first, track to world; axes: along the track, left in the banked track plane, normal to it",
+    ));
     for j in 1..=WHEELSETS {
         let ws = format!("car[{k}].wheelset[{j}]");
         v.push(Var::output(leak(format!("{ws}.lateral")), leak(format!("Car {k}, wheelset {j} (from the front): lateral displacement from the track centre line, left positive")), "m", Depends::Nothing));
