@@ -6,6 +6,7 @@ of the tank's geometry, printed, and with --plot drawn.
     .venv/bin/python scripts/railcar_liquid.py lateral CSV [CSV ...] [--speed V] [--plot PNG]
     .venv/bin/python scripts/railcar_liquid.py traction CSV [CSV ...] [--plot PNG]
     .venv/bin/python scripts/railcar_liquid.py braking CSV [CSV ...] [--plot PNG]
+    .venv/bin/python scripts/railcar_liquid.py overturning RESULTS.csv [RESULTS.csv ...]
 
 The tank is fluid.fmu's `ellipsoidal` shape with TankShape::rail_car's dimensions (the
 scenes'): a cylinder of radius R and length L with 2:1 ellipsoidal heads of length R/2,
@@ -25,6 +26,13 @@ a body of revolution about its x axis.
   plane surface), and the cylinder's small-tilt formula alpha L^2 w / (12 A) beside it.
 - braking (scenes/railcar_braking_*.toml): the coupler force of each run, its peak and
   its mean over the braking, side by side.
+- overturning (the results.csv of sweeps/railcar_curving_speed.toml and
+  railcar_fill_unloading.toml): the inner wheel's steady unloading against tan(phi) of
+  the track's unbalanced acceleration, its slope fitted per fidelity and fill, and the
+  speed at which it would reach 1 (lift-off, the onset of overturning) by that slope,
+  beside the rigid car's closed form h/b tan(phi) (the liquid frozen at its centre of
+  mass, or, quasi-static, at the tank's axis: in a tank of circular section the liquid's
+  lateral load acts as if its mass sat on the axis).
 """
 
 from __future__ import annotations
@@ -44,6 +52,12 @@ CURVE_RADIUS = 5729.58 * 0.3048 / 3  # m, the 3 degree curve (arc definition)
 SUPERELEVATION = 3 * 0.0254  # m, Table 3.1's 3 in
 GAUGE = 1.435  # m, railcar.fmu's (docs/railcar.md: G1)
 TRUCKS = {"lead": (1, 2), "rear": (3, 4)}
+# The car without its liquid (docs/railcar.md, parameters): mass [kg] and centre-of-mass
+# height above the rails [m] of the body, the two trucks and the four wheelsets.
+CAR_PARTS = [(15000.0, 2.10), (2 * 1200.0, 0.55), (4 * 1745.0, 0.457)]
+TANK_AXIS = 2.20  # m above the rails
+HALF_CONTACT = 0.74556  # m, b0: half the distance between the two wheels' contact points
+WATER = 1000.0  # kg/m3
 
 
 def read(path: str) -> dict[str, np.ndarray]:
@@ -175,7 +189,8 @@ def lateral(paths: list[str], speed: float | None, steady: float, plot: str | No
         print(f"  closed form, the tank's own motion: {body_mean * 1e3:+.3f} mm, ratio {mean / body_mean:.4f}"
               f" (the body's roll adds {math.degrees(-roll):+.3f} deg)")
         for band in (0.1, 0.05):
-            print(f"  within {band:.0%} of the track's closed form from t = {settle_time(t, y, y_track, band):.2f} s")
+            print(f"  within {band:.0%} from t = {settle_time(t, y, y_track, band):.2f} s of the track's closed form,"
+                  f" from t = {settle_time(t, y, body_mean, band):.2f} s of the tank's motion's (its mean above)")
         rows.append((path, t, y, y_body, y_track))
     if plot:
         import matplotlib
@@ -286,9 +301,68 @@ def braking(paths: list[str], plot: str | None):
         print(f"wrote {plot}")
 
 
+def rest_depth(fill: float) -> float:
+    """The liquid's centre of mass below the tank's axis at rest: per section the moment
+    of a circle's part below z about its centre, -(2/3)(r^2 - z^2)^(3/2)."""
+    x, w = gauss_x()
+    r, z = section_radius(x), RADIUS * (2 * fill - 1)
+    moment = -(2.0 / 3.0) * np.clip(r**2 - z**2, 0.0, None) ** 1.5
+    return float(-np.sum(w * moment) / np.sum(w * segment_area(r, z)))
+
+
+def closed_overturning(fill: float) -> dict:
+    """The rigid car's unloading slope h/b and overturning speed, liquid frozen or at the axis."""
+    mass = WATER * rest_volume(fill)
+    depth = rest_depth(fill)
+    parts_m = sum(m for m, _ in CAR_PARTS)
+    parts_mh = sum(m * h for m, h in CAR_PARTS)
+    bank = math.asin(SUPERELEVATION / GAUGE)
+    out = {"mass": mass, "depth": depth}
+    for name, height in (("rigid", TANK_AXIS - depth), ("quasi-static", TANK_AXIS)):
+        h = (parts_mh + mass * height) / (parts_m + mass)
+        phi = math.atan(HALF_CONTACT / h)
+        out[name] = (h / HALF_CONTACT, math.sqrt(G * CURVE_RADIUS * math.tan(phi + bank)))
+    return out
+
+
+def overturning(paths: list[str]):
+    inner = "train.car[1].wheelset[1].wheel[1].unloading"
+    groups: dict[tuple, list] = {}
+    for path in paths:
+        with open(path, newline="") as f:
+            rows = {r["key"]: r for r in csv.DictReader(f)}  # a rerun's row replaces the earlier one
+        for r in rows.values():
+            if r["status"] != "ok":
+                continue
+            speed = float(r.get("train.maneuver.speed") or 38.888888888888886)
+            fill = float(r.get("fluid.fill") or 0.5)
+            groups.setdefault((r["fluid.fidelity"], fill), []).append((math.tan(track_angle(speed)), float(r[inner]), speed))
+    for (fidelity, fill), points in sorted(groups.items()):
+        points.sort()
+        closed = closed_overturning(fill)
+        k_closed, v_closed = closed[fidelity if fidelity in closed else "rigid"]
+        line = f"{fidelity:>12} fill {fill:.2f} (liquid {closed['mass']:.0f} kg, d {closed['depth']:.4f} m):"
+        line += " ".join(f" {v * 3.6:.0f} km/h {u:+.4f}" for _, u, v in points)
+        fit = [(t, u) for t, u, _ in points if t > 0.02]  # above the balance speed
+        if len(fit) >= 2:
+            t, u = np.array(fit).T
+            slope, offset = np.polyfit(t, u, 1)
+            tan_phi = (1 - offset) / slope
+            v = math.sqrt(G * CURVE_RADIUS * math.tan(math.atan(tan_phi) + math.asin(SUPERELEVATION / GAUGE)))
+            line += f"\n{'':>14}slope {slope:.3f} (closed form h/b {k_closed:.3f}), lift-off at tan(phi) {tan_phi:.3f}: {v * 3.6:.0f} km/h"
+        elif len(fit) == 1:
+            t, u = fit[0]
+            slope = u / t
+            tan_phi = 1 / slope
+            v = math.sqrt(G * CURVE_RADIUS * math.tan(math.atan(tan_phi) + math.asin(SUPERELEVATION / GAUGE)))
+            line += f"\n{'':>14}u/tan(phi) {slope:.3f} (closed form h/b {k_closed:.3f}), lift-off by it at {v * 3.6:.0f} km/h"
+        line += f"; closed form lift-off {v_closed * 3.6:.0f} km/h"
+        print(line)
+
+
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("check", choices=["lateral", "traction", "braking"])
+    ap.add_argument("check", choices=["lateral", "traction", "braking", "overturning"])
     ap.add_argument("csv", nargs="+")
     ap.add_argument("--speed", type=float, help="lateral: the speed [m/s] (default: the run's median)")
     ap.add_argument("--steady", type=float, default=3.0, help="lateral: the steady window at the end [s]")
@@ -299,8 +373,10 @@ def main() -> int:
         lateral(args.csv, args.speed, args.steady, args.plot)
     elif args.check == "traction":
         traction(args.csv, args.acceleration, args.plot)
-    else:
+    elif args.check == "braking":
         braking(args.csv, args.plot)
+    else:
+        overturning(args.csv)
     return 0
 
 
