@@ -74,6 +74,21 @@ def column(run: dict, suffix: str) -> np.ndarray:
     return run[hits[0]]
 
 
+def pyplot():
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    return plt
+
+
+def save(fig, path: str):
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    print(f"wrote {path}")
+
+
 # --- the tank's geometry -----------------------------------------------------------------
 
 
@@ -193,11 +208,7 @@ def lateral(paths: list[str], speed: float | None, steady: float, plot: str | No
                   f" from t = {settle_time(t, y, body_mean, band):.2f} s of the tank's motion's (its mean above)")
         rows.append((path, t, y, y_body, y_track))
     if plot:
-        import matplotlib
-
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-
+        plt = pyplot()
         fig, ax = plt.subplots(figsize=(7, 4))
         for path, t, y, y_body, y_track in rows:
             label = path.rsplit("/", 1)[-1].removesuffix(".csv")
@@ -209,9 +220,7 @@ def lateral(paths: list[str], speed: float | None, steady: float, plot: str | No
         ax.set_ylabel("lateral centre of mass in the tank [mm]")
         ax.grid(True, alpha=0.3)
         ax.legend(fontsize=7)
-        fig.tight_layout()
-        fig.savefig(plot, dpi=120)
-        print(f"wrote {plot}")
+        save(fig, plot)
 
 
 def truck_loads(run: dict) -> dict[str, np.ndarray]:
@@ -251,11 +260,7 @@ def traction(paths: list[str], acceleration: float, plot: str | None):
               f"after ({t_end + 5:.1f} s on) {np.mean(lead[t > t_end + 5]) / 1e3:.3f} / {np.mean(rear[t > t_end + 5]) / 1e3:.3f} kN")
         rows.append((path, t, x, split))
     if plot:
-        import matplotlib
-
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-
+        plt = pyplot()
         fig, (ax, bx) = plt.subplots(2, 1, figsize=(7, 6), sharex=True)
         for path, t, x, split in rows:
             label = path.rsplit("/", 1)[-1].removesuffix(".csv")
@@ -268,9 +273,7 @@ def traction(paths: list[str], acceleration: float, plot: str | None):
         for a in (ax, bx):
             a.grid(True, alpha=0.3)
         ax.legend(fontsize=7)
-        fig.tight_layout()
-        fig.savefig(plot, dpi=120)
-        print(f"wrote {plot}")
+        save(fig, plot)
 
 
 def braking(paths: list[str], plot: str | None):
@@ -284,11 +287,7 @@ def braking(paths: list[str], plot: str | None):
               f" while braking; 5 km/h at t = {t[np.argmax(~braking_ & (t > 2))]:.2f} s")
         rows.append((path, t, f))
     if plot:
-        import matplotlib
-
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-
+        plt = pyplot()
         fig, ax = plt.subplots(figsize=(7, 4))
         for path, t, f in rows:
             ax.plot(t, f / 1e3, label=path.rsplit("/", 1)[-1].removesuffix(".csv"))
@@ -296,9 +295,7 @@ def braking(paths: list[str], plot: str | None):
         ax.set_ylabel("coupler force, tension + [kN]")
         ax.grid(True, alpha=0.3)
         ax.legend(fontsize=7)
-        fig.tight_layout()
-        fig.savefig(plot, dpi=120)
-        print(f"wrote {plot}")
+        save(fig, plot)
 
 
 def rest_depth(fill: float) -> float:
