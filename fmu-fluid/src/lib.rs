@@ -10,17 +10,14 @@
 
 pub mod analysis;
 pub mod ancf;
-pub mod ancf_fidelity;
-pub mod body_axes;
+pub mod fmu;
 pub mod liquid;
-pub mod mesh_defaults;
-pub mod model;
 pub mod pendulum;
 pub mod quadrature;
 pub mod quasi_static;
 pub mod rigid;
-pub mod surface_fidelity;
 pub mod tank;
-pub mod variables;
+
+pub use fmu::{ancf_fidelity, body_axes, mesh_defaults, model, surface_fidelity, variables};
 
 pub use model::FluidModel;
