@@ -1,5 +1,6 @@
-//! fluid.fmu's model behind the FMI layer: reads its parameters and inputs from the
-//! value arrays (by value references resolved once from the table) and writes outputs.
+//! fluid.fmu's model behind the FMI layer: its parameters read by name into a
+//! [`FluidConfig`] at configuration, its inputs read and its outputs written by value
+//! references resolved once from the table.
 //!
 //! The fidelities: rigid (the liquid frozen at its fill level, closed-form wrench);
 //! quasi-static and pendulum (a plane free surface, [`crate::surface_fidelity`]); ancf,
@@ -9,7 +10,6 @@
 use std::sync::OnceLock;
 
 use dynamics::port::{TankMotion, TankPort, Wrench, WrenchPort};
-use dynamics::Budget;
 use fmi2::slave::{
     Derivative, InputDerivatives, Model, ModelError, ModelInfo, StateError, StateReader,
     StateWriter, Step, Values, VariableTable,
@@ -17,56 +17,24 @@ use fmi2::slave::{
 use nalgebra::Vector3;
 use num_dual::{Dual2_64, Dual64, DualNum};
 
-use crate::ancf_fidelity::{
-    AncfLiquid, AncfLiquidError, AncfSetup, Coordinates, FfrPenalties, FrameInputs, WallLayer,
-    WrenchRates,
-};
+use super::config::{FluidConfig, InputAxes, Parameters};
+use crate::ancf_fidelity::{AncfLiquid, AncfLiquidError, FrameInputs, WrenchRates};
 use crate::body_axes::world_motion;
-use crate::liquid::{ContactParams, LiquidParams};
-use crate::mesh_defaults::mesh_counts;
 use crate::rigid::{rotation, wrench};
-use crate::surface_fidelity::{SurfaceKind, SurfaceLiquid, RATE_STEP};
-use crate::tank::{MassProperties, TankShape};
+use crate::surface_fidelity::{SurfaceLiquid, RATE_STEP};
 use crate::variables::{
-    self, AXES_BODY, AXES_WORLD, FIDELITY_ANCF, FIDELITY_ANCF_FFR, FIDELITY_PENDULUM,
-    FIDELITY_QUASI_STATIC, FIDELITY_RIGID, SHAPE_BOX, SHAPE_CYLINDER, SHAPE_ELLIPSOIDAL,
+    self, FIDELITY_ANCF, FIDELITY_ANCF_FFR, FIDELITY_PENDULUM, FIDELITY_QUASI_STATIC,
+    FIDELITY_RIGID, SHAPE_BOX, SHAPE_CYLINDER, SHAPE_ELLIPSOIDAL,
 };
 
-/// Value references of the variables the model reads and writes.
+/// Value references of the inputs the model reads and the outputs it writes (the
+/// parameters it reads by name into a [`FluidConfig`]).
 struct Ports {
-    fidelity: u32,
-    input_axes: u32,
-    mesh_n: [u32; 3],
-    solver_step: u32,
-    solver_tolerance: u32,
-    reuse_jacobian: u32,
-    modes: u32,
-    bulk_modulus: u32,
-    rotation_penalty: u32,
-    node_rotation_penalty: u32,
-    hourglass_penalty: u32,
-    barrier_penalty: u32,
-    viscosity: u32,
-    contact_stiffness: u32,
-    contact_friction: u32,
-    max_substeps: u32,
-    max_step_time: u32,
-    layer_frequency: u32,
-    pendulum_damping: u32,
     volume_error: u32,
     min_det_j: u32,
     kinetic_energy: u32,
     /// solver.steps, .rejections, .newton_iterations, .factorizations.
     solver_counts: [u32; 4],
-    shape: u32,
-    radius: u32,
-    length: u32,
-    head_length: u32,
-    width: u32,
-    height: u32,
-    fill: u32,
-    density: u32,
-    gravity: [u32; 3],
     /// The tank port (DESIGN.md's contract): the motion in, the wrench out.
     tank: TankPort,
     wrench: WrenchPort,
@@ -96,10 +64,6 @@ impl Ports {
         {
             *entry = (r, c, real(&format!("liquid.inertia[{},{}]", r + 1, c + 1))?);
         }
-        let mut mesh_n = [0; 3];
-        for (i, vr) in mesh_n.iter_mut().enumerate() {
-            *vr = t.find_integer(&format!("mesh.n[{}]", i + 1))?;
-        }
         let mut solver_counts = [0; 4];
         for (vr, c) in solver_counts.iter_mut().zip([
             "steps",
@@ -110,38 +74,10 @@ impl Ports {
             *vr = t.find_integer(&format!("solver.{c}"))?;
         }
         Ok(Ports {
-            fidelity: t.find_integer("fidelity")?,
-            input_axes: t.find_integer("input.axes")?,
-            mesh_n,
-            solver_step: real("solver.step")?,
-            solver_tolerance: real("solver.tolerance")?,
-            reuse_jacobian: t.find_boolean("solver.reuse_jacobian")?,
-            modes: t.find_integer("liquid.modes")?,
-            bulk_modulus: real("liquid.bulk_modulus")?,
-            rotation_penalty: real("liquid.rotation_penalty")?,
-            node_rotation_penalty: real("liquid.node_rotation_penalty")?,
-            hourglass_penalty: real("liquid.hourglass_penalty")?,
-            barrier_penalty: real("liquid.barrier_penalty")?,
-            viscosity: real("liquid.viscosity")?,
-            contact_stiffness: real("contact.stiffness")?,
-            contact_friction: real("contact.friction")?,
-            max_substeps: t.find_integer("solver.max_substeps")?,
-            max_step_time: real("solver.max_step_time")?,
-            layer_frequency: real("contact.layer_frequency")?,
-            pendulum_damping: real("pendulum.damping")?,
             volume_error: real("liquid.volume_error")?,
             min_det_j: real("liquid.min_det_j")?,
             kinetic_energy: real("liquid.kinetic_energy")?,
             solver_counts,
-            shape: t.find_integer("tank.shape")?,
-            radius: real("tank.radius")?,
-            length: real("tank.length")?,
-            head_length: real("tank.head_length")?,
-            width: real("tank.width")?,
-            height: real("tank.height")?,
-            fill: real("fill")?,
-            density: real("density")?,
-            gravity: t.find_real_vector("gravity")?,
             tank: TankPort::resolve("tank", real)?,
             wrench: WrenchPort::resolve("wrench", real)?,
             body_f: t.find_real_vector("body.f")?,
@@ -158,10 +94,33 @@ impl Ports {
     }
 }
 
-/// Checks that every handle the model uses is in its variable table: the packaging
-/// tool runs it, so that a misspelt name fails the FMU's build.
+/// Checks that every handle the model uses is in its variable table, and that every
+/// name [`FluidConfig::from_parameters`] reads is (configured from the table's start
+/// values with each fidelity, and each tank shape): the packaging tool runs it, so that
+/// a misspelt name fails the FMU's build.
 pub fn check_ports() -> Result<(), String> {
-    Ports::resolve(&variables::info().variables).map(|_| ())
+    let table = &variables::info().variables;
+    Ports::resolve(table)?;
+    // The shapes differ in the dimensions they read, the fidelities in their setups
+    // (the same for every shape: the ancf ones on the default tank only, since their
+    // wall layer solves for the tank's sloshing modes).
+    let cases = [
+        (FIDELITY_RIGID, SHAPE_ELLIPSOIDAL),
+        (FIDELITY_RIGID, SHAPE_BOX),
+        (FIDELITY_RIGID, SHAPE_CYLINDER),
+        (FIDELITY_QUASI_STATIC, SHAPE_CYLINDER),
+        (FIDELITY_PENDULUM, SHAPE_CYLINDER),
+        (FIDELITY_ANCF, SHAPE_CYLINDER),
+        (FIDELITY_ANCF_FFR, SHAPE_CYLINDER),
+    ];
+    for (fidelity, shape) in cases {
+        let mut values = Values::start(table);
+        values.integer[table.find_integer("fidelity")? as usize] = fidelity;
+        values.integer[table.find_integer("tank.shape")? as usize] = shape;
+        FluidConfig::from_parameters(&TableValues { table, values: &values })
+            .map_err(|e| format!("fidelity {fidelity}, tank.shape {shape}: {e}"))?;
+    }
+    Ok(())
 }
 
 fn ports() -> &'static Ports {
@@ -170,164 +129,33 @@ fn ports() -> &'static Ports {
     PORTS.get_or_init(|| Ports::resolve(&variables::info().variables).expect("checked at build"))
 }
 
-/// Which inputs give the tank's motion (`input.axes`).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-enum InputAxes {
-    /// `tank.*`: pose and motion in the world frame (DESIGN.md's port contract).
-    World,
-    /// `body.*`: specific force, rates and Euler angles in the tank's axes.
-    Body,
+/// fluid.fmu's value arrays by the table's names, for [`FluidConfig::from_parameters`].
+struct TableValues<'a> {
+    table: &'a VariableTable,
+    values: &'a Values,
 }
 
-/// What the parameters fix: the tank, the frozen liquid, gravity, the input
-/// convention and the fidelity (`ancf` = Some(setup of the continuum liquid)).
-#[derive(Clone, Debug)]
-struct Configuration {
-    shape: TankShape,
-    liquid: MassProperties,
-    gravity: Vector3<f64>,
-    axes: InputAxes,
-    ancf: Option<AncfSetup>,
-    /// The surface fidelities' kind (quasi-static, pendulum) and fill.
-    surface: Option<(SurfaceKind, f64)>,
-    /// What bounds an ancf communication step.
-    budget: Budget,
-}
-
-/// `solver.max_substeps` and `solver.max_step_time` (0: none).
-fn step_budget(values: &Values) -> Budget {
-    let p = ports();
-    let attempts = values.integer[p.max_substeps as usize].max(1) as u64;
-    let seconds = values.real[p.max_step_time as usize];
-    // Past Duration's range (about 5.8e11 years) is no limit.
-    let wall =
-        (seconds > 0.0).then(|| std::time::Duration::try_from_secs_f64(seconds).ok()).flatten();
-    Budget { attempts, wall }
-}
-
-/// The ancf or ancf-ffr setup from the parameters.
-fn ancf_setup(
-    values: &Values,
-    shape: &TankShape,
-    fill: f64,
-    coordinates: Coordinates,
-) -> Result<AncfSetup, ModelError> {
-    let p = ports();
-    let r = |vr: u32| values.real[vr as usize];
-    let mut given = [0usize; 3];
-    for (c, &vr) in given.iter_mut().zip(&p.mesh_n) {
-        let n = values.integer[vr as usize];
-        *c = usize::try_from(n).map_err(|_| {
-            ModelError::Invalid(format!("mesh.n = {n}: need 0 (the default) or more elements"))
-        })?;
-    }
-    let counts = mesh_counts(given, shape, coordinates);
-    let material = LiquidParams {
-        density: r(p.density),
-        bulk_penalty: r(p.bulk_modulus),
-        viscosity: r(p.viscosity),
-        ..LiquidParams::default()
-    };
-    let penalties = FfrPenalties {
-        rotation: r(p.rotation_penalty),
-        node_rotation: r(p.node_rotation_penalty),
-        hourglass: r(p.hourglass_penalty),
-        barrier: r(p.barrier_penalty),
-    };
-    let params = coordinates.liquid_params(material, penalties);
-    params.validate().map_err(|e| ModelError::Invalid(e.to_string()))?;
-    let step = r(p.solver_step);
-    if !(step.is_finite() && step > 0.0) {
-        return Err(ModelError::Invalid(format!("solver.step = {step} must be positive")));
-    }
-    let gravity = Vector3::from(p.gravity.map(r)).norm();
-    let layer = WallLayer::new(shape, fill, gravity, &params, r(p.layer_frequency))
-        .map_err(ModelError::Invalid)?;
-    let contact = ContactParams {
-        stiffness: r(p.contact_stiffness),
-        friction: r(p.contact_friction),
-        wall_shear: layer.shear,
-        ..ContactParams::default()
-    };
-    contact.validate().map_err(|e| ModelError::Invalid(e.to_string()))?;
-    let modes = values.integer[p.modes as usize];
-    let modes = usize::try_from(modes)
-        .map_err(|_| ModelError::Invalid(format!("liquid.modes = {modes} must not be negative")))?;
-    let reuse_jacobian = values.boolean[p.reuse_jacobian as usize];
-    Ok(AncfSetup {
-        coordinates,
-        shape: *shape,
-        fill,
-        counts,
-        params,
-        contact,
-        step,
-        tolerance: r(p.solver_tolerance),
-        reuse_jacobian,
-        modes,
-        gravity: Vector3::from(p.gravity.map(r)),
-    })
-}
-
-impl Configuration {
-    fn from(values: &Values) -> Result<Configuration, ModelError> {
-        let p = ports();
-        let r = |vr: u32| values.real[vr as usize];
-        let shape = match values.integer[p.shape as usize] {
-            SHAPE_CYLINDER => TankShape::Cylinder { radius: r(p.radius), length: r(p.length) },
-            SHAPE_ELLIPSOIDAL => TankShape::EllipsoidalEnds {
-                radius: r(p.radius),
-                length: r(p.length),
-                head_length: r(p.head_length),
-            },
-            SHAPE_BOX => {
-                TankShape::Box { length: r(p.length), width: r(p.width), height: r(p.height) }
-            }
-            other => {
-                return Err(ModelError::Invalid(format!("tank.shape = {other} is not a TankShape")))
-            }
-        };
-        let liquid = shape
-            .liquid(r(p.fill), r(p.density))
-            .map_err(|e| ModelError::Invalid(e.to_string()))?;
-        let gravity = Vector3::from(p.gravity.map(r));
-        let fidelity = values.integer[p.fidelity as usize];
-        let ancf = match fidelity {
-            FIDELITY_RIGID | FIDELITY_QUASI_STATIC | FIDELITY_PENDULUM => None,
-            FIDELITY_ANCF => Some(ancf_setup(values, &shape, r(p.fill), Coordinates::Ancf)?),
-            FIDELITY_ANCF_FFR => Some(ancf_setup(values, &shape, r(p.fill), Coordinates::AncfFfr)?),
-            other => {
-                return Err(ModelError::Invalid(format!("fidelity = {other} is not a Fidelity")))
-            }
-        };
-        // A full tank has no free surface: the liquid fills it and moves with it, so the
-        // quasi-static and pendulum liquids are the rigid one (their levelling and modes
-        // need a surface, and fill 1 is valid for the rigid liquid).
-        let full = r(p.fill) >= 1.0;
-        let surface = match fidelity {
-            _ if full => None,
-            FIDELITY_QUASI_STATIC => Some((SurfaceKind::QuasiStatic, r(p.fill))),
-            FIDELITY_PENDULUM => {
-                let zeta = r(p.pendulum_damping);
-                let nu = r(p.viscosity) / r(p.density);
-                let damping = (zeta > 0.0).then_some(zeta);
-                Some((SurfaceKind::Pendulum { damping, nu }, r(p.fill)))
-            }
-            _ => None,
-        };
-        let axes = match values.integer[p.input_axes as usize] {
-            AXES_WORLD => InputAxes::World,
-            AXES_BODY => InputAxes::Body,
-            other => {
-                return Err(ModelError::Invalid(format!(
-                    "input.axes = {other} is not an InputAxes"
-                )))
-            }
-        };
-        let budget = step_budget(values);
-        Ok(Configuration { shape, liquid, gravity, axes, ancf, surface, budget })
+impl Parameters for TableValues<'_> {
+    fn real(&self, name: &str) -> Result<f64, String> {
+        Ok(self.values.real[self.table.find_real(name)? as usize])
     }
 
+    fn integer(&self, name: &str) -> Result<i32, String> {
+        Ok(self.values.integer[self.table.find_integer(name)? as usize])
+    }
+
+    fn boolean(&self, name: &str) -> Result<bool, String> {
+        Ok(self.values.boolean[self.table.find_boolean(name)? as usize])
+    }
+}
+
+/// The configuration that the parameters in `values` give.
+fn configuration(values: &Values) -> Result<FluidConfig, ModelError> {
+    let table = &variables::info().variables;
+    FluidConfig::from_parameters(&TableValues { table, values }).map_err(ModelError::Invalid)
+}
+
+impl FluidConfig {
     /// The tank's motion in the world frame from the inputs of the configured
     /// convention, each built from its value reference by `lift` (dual numbers carry a
     /// seed or the inputs' rates through).
@@ -351,7 +179,7 @@ impl Configuration {
 /// The tank-fluid body of fluid.fmu.
 #[derive(Clone, Debug, Default)]
 pub struct FluidModel {
-    config: Option<Configuration>,
+    config: Option<FluidConfig>,
     /// The running continuum liquid (fidelity ancf, after initialization).
     ancf: Option<AncfLiquid>,
     /// The running surface liquid (quasi-static, pendulum, after initialization).
@@ -371,7 +199,7 @@ const VOLUME_WARNING: f64 = 1e-2;
 /// Checks that the orientation input is a unit quaternion (within 1 %): anything else is
 /// a wiring error upstream, not a rounding error to normalize away. The body-axes
 /// convention takes Euler angles instead: any value is an attitude.
-fn check_quaternion(c: &Configuration, values: &Values) -> Result<(), ModelError> {
+fn check_quaternion(c: &FluidConfig, values: &Values) -> Result<(), ModelError> {
     if c.axes == InputAxes::Body {
         return Ok(());
     }
@@ -384,11 +212,40 @@ fn check_quaternion(c: &Configuration, values: &Values) -> Result<(), ModelError
     Ok(())
 }
 
+fn not_configured() -> ModelError {
+    ModelError::Invalid("model used before configuration".into())
+}
+
+/// The outputs fluid.fmu shows of the continuum liquid `liquid` of `config` at its
+/// current state, into `values`: for the FMU, and for a host that runs the liquid
+/// itself (the master's monolithic mode records the FMU's variables).
+pub fn write_ancf_outputs(
+    config: &FluidConfig,
+    liquid: &mut AncfLiquid,
+    values: &mut Values,
+) -> Result<(), ModelError> {
+    let p = ports();
+    let o = liquid.outputs().map_err(ancf_error)?;
+    FluidModel::write_wrenches(values, &[o.wrench, o.tank_wrench]);
+    for i in 0..3 {
+        values.real[p.com[i] as usize] = o.observation.centre_of_mass[i];
+    }
+    values.real[p.volume_error as usize] = o.observation.volume_error;
+    values.real[p.min_det_j as usize] = o.observation.min_det;
+    values.real[p.kinetic_energy as usize] = o.observation.kinetic_energy;
+    let s = liquid.integrator_stats();
+    let counts = [s.steps, s.rejections, s.newton_iterations, s.factorizations];
+    for (&vr, count) in p.solver_counts.iter().zip(counts) {
+        // An FMI Integer is 32 bits: a count beyond it stays at the largest.
+        values.integer[vr as usize] = i32::try_from(count).unwrap_or(i32::MAX);
+    }
+    FluidModel::write_calculated(config, values);
+    Ok(())
+}
+
 impl FluidModel {
-    fn config(&self) -> Result<&Configuration, ModelError> {
-        self.config
-            .as_ref()
-            .ok_or_else(|| ModelError::Invalid("model used before configuration".into()))
+    fn config(&self) -> Result<&FluidConfig, ModelError> {
+        self.config.as_ref().ok_or_else(not_configured)
     }
 
     /// The wrench (world frame) and the same in tank axes for the motion given by
@@ -430,7 +287,7 @@ impl FluidModel {
     }
 
     /// The calculated parameters (the exact mass properties at the fill level).
-    fn write_calculated(c: &Configuration, values: &mut Values) {
+    fn write_calculated(c: &FluidConfig, values: &mut Values) {
         let p = ports();
         values.real[p.capacity as usize] = c.shape.capacity();
         values.real[p.volume as usize] = c.liquid.volume;
@@ -454,36 +311,12 @@ impl FluidModel {
 
     /// The outputs of the continuum liquid at its current state.
     fn write_ancf_outputs(&mut self, values: &mut Values) -> Result<(), ModelError> {
-        let p = ports();
-        let liquid = self.liquid()?;
-        let o = liquid.outputs().map_err(ancf_error)?;
-        Self::write_wrenches(values, &[o.wrench, o.tank_wrench]);
-        for i in 0..3 {
-            values.real[p.com[i] as usize] = o.observation.centre_of_mass[i];
-        }
-        values.real[p.volume_error as usize] = o.observation.volume_error;
-        values.real[p.min_det_j as usize] = o.observation.min_det;
-        values.real[p.kinetic_energy as usize] = o.observation.kinetic_energy;
-        let s = liquid.integrator_stats();
-        let counts = [s.steps, s.rejections, s.newton_iterations, s.factorizations];
-        for (&vr, count) in p.solver_counts.iter().zip(counts) {
-            // An FMI Integer is 32 bits: a count beyond it stays at the largest.
-            values.integer[vr as usize] = i32::try_from(count).unwrap_or(i32::MAX);
-        }
-        Self::write_calculated(self.config()?, values);
-        Ok(())
-    }
-
-    /// The continuum liquid after initialization (fidelity ancf), for a solve outside
-    /// the FMU: the master's monolithic mode.
-    pub fn ancf_liquid_mut(&mut self) -> Option<&mut AncfLiquid> {
-        self.ancf.as_mut()
-    }
-
-    /// The outputs of the continuum liquid's current state into `values` (after its
-    /// state was set through [`FluidModel::ancf_liquid_mut`]).
-    pub fn write_liquid_outputs(&mut self, values: &mut Values) -> Result<(), ModelError> {
-        self.write_ancf_outputs(values)
+        let liquid = self
+            .ancf
+            .as_mut()
+            .ok_or_else(|| ModelError::Invalid("ancf liquid used before initialization".into()))?;
+        let c = self.config.as_ref().ok_or_else(not_configured)?;
+        write_ancf_outputs(c, liquid, values)
     }
 
     /// Warns once on the volume error passing [`VOLUME_WARNING`] at `t`.
@@ -612,7 +445,7 @@ impl Model for FluidModel {
     }
 
     fn configure(&mut self, values: &Values) -> Result<(), ModelError> {
-        self.config = Some(Configuration::from(values)?);
+        self.config = Some(configuration(values)?);
         self.ancf = None;
         self.surface = None;
         Ok(())
@@ -757,7 +590,7 @@ impl Model for FluidModel {
         // now, saying why (not later, as "model used before configuration").
         self.config = match r.u8()? {
             0 => None,
-            1 => Some(Configuration::from(values).map_err(|e| {
+            1 => Some(configuration(values).map_err(|e| {
                 StateError::Invalid(format!("its parameters do not configure the model: {e}"))
             })?),
             b => return Err(StateError::Invalid(format!("configuration flag {b}"))),

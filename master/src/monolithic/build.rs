@@ -1,22 +1,28 @@
 //! From a plan to the monolithic system: our two models built in-process from the
 //! scene's parameters, initialized the way the FMUs are, and joined at the tank port.
 //!
-//! Both models come from their FMU's model type ([`FluidModel`], [`VehicleModel`]),
-//! configured with the same value arrays an FMU instance holds. So the parameters
-//! mean exactly what they mean in the FMUs, and the outputs are written by the same
-//! code. Initialization follows the coupled run's: the truck's tank motion at rest
-//! goes to the liquid, which settles. The liquid's weight goes back to the truck,
-//! whose reference pose takes it as its static load.
+//! The liquid is the physics itself: its [`FluidConfig`] read from the scene's
+//! parameters over fluid.fmu's description (the names of its variable table), and the
+//! [`AncfLiquid`] of that setup. The truck comes from its FMU's model type
+//! ([`VehicleModel`]), configured with the value arrays an FMU instance holds. So the
+//! parameters mean exactly what they mean in the FMUs, and the outputs are written by
+//! the same code (the liquid's by [`fluid::model::write_ancf_outputs`]).
+//! Initialization follows the coupled run's: the truck's tank motion at rest goes to
+//! the liquid, which settles. The liquid's weight goes back to the truck, whose
+//! reference pose takes it as its static load.
 
+use dynamics::port::TankPort;
 use dynamics::{Coupled, Landing, LinearSolver, NewtonParams, Params, State, System};
-use fluid::ancf_fidelity::Coordinates;
+use fluid::ancf_fidelity::{AncfLiquid, AncfSetup, Coordinates};
+use fluid::fmu::config::{FluidConfig, InputAxes, Parameters};
 use fluid::liquid::LiquidBody;
 use fluid::FluidModel;
+use fmi2::description::{ModelDescription, VariableType};
 use fmi2::slave::{Model, ModelError, Values};
 use vehicle::VehicleModel;
 
 use super::link::{Carrier, TankLink};
-use crate::scene::{Plan, Value};
+use crate::scene::{Parameter, Plan, Value};
 
 /// The liquid and the truck as one system.
 pub type Joined = Coupled<LiquidBody, Carrier, TankLink>;
@@ -30,13 +36,25 @@ pub struct Side<M> {
     pub values: Values,
 }
 
+/// The liquid as the scene configured it.
+pub struct FluidSide {
+    /// Index of its participant in the plan.
+    pub participant: usize,
+    pub config: FluidConfig,
+    /// The running liquid (its state set from the joined system's for each record).
+    pub liquid: AncfLiquid,
+    /// fluid.fmu's variable values, for the record: the parameters as the scene set
+    /// them, the outputs as the FMU writes them.
+    pub values: Values,
+}
+
 /// The monolithic system, its start state and the models that write the outputs.
 pub struct Monolithic {
     pub system: Joined,
     /// On the maneuver's clock (0 at the scene's start).
     pub state: State,
     pub params: Params,
-    pub fluid: Side<FluidModel>,
+    pub fluid: FluidSide,
     pub vehicle: Side<VehicleModel>,
 }
 
@@ -64,6 +82,86 @@ fn configured_values<M: Model>(plan: &Plan, participant: usize) -> Result<Values
         }
     }
     Ok(values)
+}
+
+/// A participant's parameters by name: the scene's (the last setting of a name), else
+/// the start value of its FMU's description (which `master set-start` may have changed).
+struct SceneParameters<'a> {
+    md: &'a ModelDescription,
+    set: &'a [Parameter],
+}
+
+impl SceneParameters<'_> {
+    fn value(&self, name: &str) -> Result<Value, String> {
+        if let Some(p) = self.set.iter().rev().find(|p| p.name == name) {
+            return Ok(p.value.clone());
+        }
+        let var = self.md.variables.iter().find(|v| v.name == name);
+        let var = var.ok_or_else(|| format!("the FMU's description has no variable {name}"))?;
+        match var.kind {
+            VariableType::Real { start: Some(x), .. } => Ok(Value::Real(x)),
+            VariableType::Integer { start: Some(n), .. }
+            | VariableType::Enumeration { start: Some(n), .. } => Ok(Value::Integer(n)),
+            VariableType::Boolean { start: Some(b) } => Ok(Value::Boolean(b)),
+            _ => Err(format!("{name} has no start value in the FMU's description")),
+        }
+    }
+
+    fn wrong(name: &str, what: &str, value: &Value) -> String {
+        format!("{name} = {value:?} is not {what}")
+    }
+}
+
+impl Parameters for SceneParameters<'_> {
+    fn real(&self, name: &str) -> Result<f64, String> {
+        match self.value(name)? {
+            Value::Real(x) => Ok(x),
+            v => Err(Self::wrong(name, "a Real", &v)),
+        }
+    }
+
+    fn integer(&self, name: &str) -> Result<i32, String> {
+        match self.value(name)? {
+            Value::Integer(n) => Ok(n),
+            v => Err(Self::wrong(name, "an Integer", &v)),
+        }
+    }
+
+    fn boolean(&self, name: &str) -> Result<bool, String> {
+        match self.value(name)? {
+            Value::Boolean(b) => Ok(b),
+            v => Err(Self::wrong(name, "a Boolean", &v)),
+        }
+    }
+}
+
+/// The liquid's configuration from the scene's parameters of participant `fi`, and
+/// its setup: the full ANCF liquid, driven through the tank port.
+fn fluid_config(plan: &Plan, fi: usize) -> Result<(FluidConfig, AncfSetup), String> {
+    let p = &plan.participants[fi];
+    let scene = SceneParameters { md: p.fmu.description(), set: &p.parameters };
+    let config = FluidConfig::from_parameters(&scene).map_err(|e| format!("fluid: {e}"))?;
+    let Some(setup) = config.ancf else {
+        return Err("the monolithic mode needs fluid fidelity = ancf: a rigid liquid is the \
+                    truck's payload (vehicle payload.mass, payload.inertia, payload.offset)"
+            .into());
+    };
+    if setup.coordinates == Coordinates::AncfFfr {
+        return Err("the monolithic mode needs fluid fidelity = ancf: its mass coupling \
+                    with the truck is built for ANCF coordinates, not ancf-ffr's"
+            .into());
+    }
+    if setup.modes != 0 {
+        return Err("the monolithic mode needs the full liquid: set fluid liquid.modes = 0 \
+                    (a modal liquid's state is not the body's)"
+            .into());
+    }
+    if config.axes != InputAxes::World {
+        return Err("the monolithic mode joins the liquid to the truck at the tank port: set \
+                    fluid input.axes = world"
+            .into());
+    }
+    Ok((config, setup))
 }
 
 /// Copies the Real variables `ports` (vector names and lengths) from one table to another.
@@ -119,25 +217,16 @@ impl Monolithic {
                         cannot tilt the platform of maneuver = tilt_table: run it coupled"
                 .into());
         }
+        let (config, setup) = fluid_config(plan, fi)?;
         copy_ports::<VehicleModel, FluidModel>(&MOTION_PORTS, &vv, &mut fv);
-        let mut fluid = FluidModel::new(&fv);
-        fluid.configure(&fv).map_err(model_error("fluid"))?;
-        fluid.calculate(&mut fv).map_err(model_error("fluid"))?;
-        let Some(liquid) = fluid.ancf_liquid_mut() else {
-            return Err("the monolithic mode needs fluid fidelity = ancf: a rigid liquid is the \
-                        truck's payload (vehicle payload.mass, payload.inertia, payload.offset)"
-                .into());
-        };
-        if liquid.setup().coordinates == Coordinates::AncfFfr {
-            return Err("the monolithic mode needs fluid fidelity = ancf: its mass coupling \
-                        with the truck is built for ANCF coordinates, not ancf-ffr's"
-                .into());
-        }
-        let Some(body) = liquid.body().cloned() else {
-            return Err("the monolithic mode needs the full liquid: set fluid liquid.modes = 0 \
-                        (a modal liquid's state is not the body's)"
-                .into());
-        };
+        let vehicle_table = &VehicleModel::info().variables;
+        let motion = TankPort::resolve("tank", |n| vehicle_table.find_real(n))?
+            .read(|vr| vv.real[vr as usize]);
+        let mut liquid = AncfLiquid::settled(setup, motion, 0.0)
+            .map_err(|e| format!("fluid: {}", dynamics::chain(&e)))?;
+        fluid::model::write_ancf_outputs(&config, &mut liquid, &mut fv)
+            .map_err(model_error("fluid"))?;
+        let body = liquid.body().cloned().ok_or("fluid: a modal liquid has no body")?;
         let liquid_state = liquid.state().clone();
         let liquid_params = *liquid.integrator_params();
         // The truck again, its reference pose under the settled liquid's weight.
@@ -153,7 +242,7 @@ impl Monolithic {
             system,
             state,
             params,
-            fluid: Side { participant: fi, model: fluid, values: fv },
+            fluid: FluidSide { participant: fi, config, liquid, values: fv },
             vehicle: Side { participant: vi, model: vehicle, values: vv },
         })
     }

@@ -137,9 +137,10 @@ impl<'a> Runner<'a> {
         let text = |e: fmi2::slave::ModelError| e.to_string();
         m.vehicle.model.write_truck_outputs(&truck, &mut m.vehicle.values).map_err(text)?;
         let motion = m.system.b.tank_motion(&truck.point());
-        let ancf = m.fluid.model.ancf_liquid_mut().expect("checked by Monolithic::new");
-        ancf.set_state(&liquid, motion);
-        m.fluid.model.write_liquid_outputs(&mut m.fluid.values).map_err(text)?;
+        let side = &mut m.fluid;
+        side.liquid.set_state(&liquid, motion);
+        fluid::model::write_ancf_outputs(&side.config, &mut side.liquid, &mut side.values)
+            .map_err(text)?;
         let row = self.rows.probes.iter().map(|p| {
             let values = if p.participant == m.fluid.participant {
                 &m.fluid.values
