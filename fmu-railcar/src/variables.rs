@@ -296,18 +296,9 @@ pub fn info() -> &'static ModelInfo {
 
 #[cfg(test)]
 mod tests {
-    use fmi2::description::Causality;
-    use fmi2::slave::VarType;
-
     /// Every Real parameter states what the model represents.
     #[test]
     fn every_real_parameter_is_bounded() {
-        for e in super::info().variables.entries() {
-            if let (Causality::Parameter, VarType::Real { min, max, .. }) =
-                (e.var.causality, &e.var.ty)
-            {
-                assert!(min.is_some() && max.is_some(), "{} has no range", e.var.name);
-            }
-        }
+        assert_eq!(super::info().variables.unbounded_real_parameters(), Vec::<&str>::new());
     }
 }

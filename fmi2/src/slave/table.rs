@@ -140,6 +140,17 @@ impl VariableTable {
         &self.entries
     }
 
+    /// The Real parameters declared without a min or a max: each model's tests ask for
+    /// none, so that every parameter states the range of what the model represents.
+    pub fn unbounded_real_parameters(&self) -> Vec<&'static str> {
+        let unbounded = |e: &&Entry| match e.var.ty {
+            VarType::Real { min, max, .. } => min.is_none() || max.is_none(),
+            _ => false,
+        };
+        let parameters = self.entries.iter().filter(|e| e.var.causality == Causality::Parameter);
+        parameters.filter(unbounded).map(|e| e.var.name).collect()
+    }
+
     /// The unit definitions of the Real variables, in order of first use.
     pub fn units(&self) -> Vec<Unit> {
         let mut names: Vec<&str> = Vec::new();
@@ -467,5 +478,20 @@ mod tests {
         assert_eq!(guid_of("abc"), guid_of("abc"));
         assert_ne!(guid_of("abc"), guid_of("abd"));
         assert_eq!(guid_of("").len(), 38);
+    }
+
+    /// A Real parameter lacking min or max is named; bounded ones, an unbounded input
+    /// and a non-Real parameter are not.
+    #[test]
+    fn unbounded_real_parameters_are_named() {
+        let vars = vec![
+            Var::parameter("bounded", "", "", 1.0).range(Some(0.0), Some(2.0)),
+            Var::parameter("open", "", "", 1.0).range(Some(0.0), None),
+            Var::parameter("free", "", "", 1.0),
+            Var::input("u", "", "", 0.0),
+            Var::enumeration("kind", "", "Kind", 1),
+        ];
+        let table = VariableTable::new(vars).unwrap();
+        assert_eq!(table.unbounded_real_parameters(), ["open", "free"]);
     }
 }
