@@ -1,5 +1,6 @@
-//! The ANCF liquid (fidelity "ancf"): a total-Lagrangian continuum of 8-node ANCF
-//! bricks in the tank frame (thesis Ch. 2–3; DESIGN.md physics notes).
+//! The ANCF liquid (fidelities ancf and ancf-ffr, full or modal, driven by
+//! [`crate::ancf_fidelity`]): a total-Lagrangian continuum of 8-node ANCF bricks in the
+//! tank frame (thesis Ch. 2–3; DESIGN.md physics notes).
 //!
 //! - [`Mesh`], [`BoxMesh`]: shared-node meshes (12 coordinates a node) and the
 //!   structured box of the sloshing box.
