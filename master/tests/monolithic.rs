@@ -165,6 +165,10 @@ fn what_the_monolithic_mode_cannot_join_is_refused_before_it_runs() {
     refused(scene.replace("fidelity = \"ancf\"", "fidelity = \"rigid\""), "fidelity = ancf");
     let ffr = scene.replace("fidelity = \"ancf\"", "fidelity = \"ancf-ffr\"");
     refused(ffr, "not ancf-ffr's");
+    let with =
+        |line: &str| scene.replace("fidelity = \"ancf\"", &format!("fidelity = \"ancf\"\n{line}"));
+    refused(with("\"liquid.modes\" = 4"), "liquid.modes = 0");
+    refused(with("\"input.axes\" = \"body\""), "input.axes = world");
     refused(scene.replace("vehicle = \"truck\"", "vehicle = \"spring_tank\""), "vehicle = truck");
     let one_way = scene.replace(
         "[[connect]]\nfrom = \"fluid.wrench.*\"\nto = \"vehicle.wrench.*\"\n",
