@@ -16,6 +16,7 @@ mod check;
 mod coupled;
 mod error;
 mod fd;
+pub mod impulse;
 mod init;
 mod integrator;
 mod linear;

@@ -53,6 +53,9 @@ impl Multibody {
             for k in 0..4 {
                 r[o + 3 + k] += 2.0 * x.lambda[i] * p[k] - load[3 + k];
             }
+            if let Some(carried) = self.load_mass_residual(i, x.q, x.v, x.vdot) {
+                r[o..o + 7].iter_mut().zip(carried.iter()).for_each(|(r, c)| *r += c);
+            }
         }
     }
 
@@ -61,7 +64,10 @@ impl Multibody {
         for (i, body) in self.bodies.iter().enumerate() {
             let o = 7 * i;
             let (q, v, a) = (&x.q[o..o + 7], &x.v[o..o + 7], &x.vdot[o..o + 7]);
-            let m = body.mass_matrix(q);
+            let mut m = body.mass_matrix(q);
+            if let Some(carried) = self.load_mass_block(i, x.q) {
+                m += carried;
+            }
             let load = &self.loads[i];
             let mut k = body.stiffness(q, v, a) + Matrix4::identity() * (2.0 * x.lambda[i])
                 - et_lin(&load.torque) * 2.0;

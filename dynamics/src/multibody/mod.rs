@@ -27,6 +27,7 @@
 //! - Joints are given in world coordinates of the reference configuration (the poses
 //!   of [`Multibody::add_body`]); build the model in its assembled reference pose.
 
+mod added_mass;
 mod assemble;
 mod body;
 mod element;

@@ -6,7 +6,7 @@ use super::element::Element;
 use super::expr::{Anchor, V14};
 use super::quat::{e_mat, rotation_forms};
 use super::spring::SpringDamper;
-use nalgebra::{Matrix4, SMatrix, SVector, Vector3, Vector4};
+use nalgebra::{Matrix4, Matrix6, SMatrix, SVector, Vector3, Vector4};
 
 /// Index of a body in its [`Multibody`]; [`GROUND`] is the fixed world.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -30,12 +30,14 @@ pub struct Load {
     pub torque: Vector3<f64>,
     pub point: Vector3<f64>,
     pub(crate) forms: [Matrix4<f64>; 3],
+    /// A mass carried at the point (body axes, about it): [`Multibody::set_load_mass`].
+    pub mass: Option<Matrix6<f64>>,
 }
 
 impl Default for Load {
     fn default() -> Load {
         let point = Vector3::zeros();
-        Load { force: point, torque: point, point, forms: rotation_forms(&point) }
+        Load { force: point, torque: point, point, forms: rotation_forms(&point), mass: None }
     }
 }
 
@@ -114,7 +116,8 @@ impl Multibody {
         } else {
             rotation_forms(&point)
         };
-        self.loads[body.0] = Load { force, torque, point, forms };
+        let mass = self.loads[body.0].mass;
+        self.loads[body.0] = Load { force, torque, point, forms, mass };
     }
 
     /// The generalized force (r rows, then p rows) of the load of `body` at
