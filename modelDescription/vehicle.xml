@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="tankslosh.vehicle" guid="{6def380b-d36c-ac40-5f14-ecd7b275c643}" description="Vehicle carrying a liquid tank: takes the wrench of the liquid on the tank, returns the tank&apos;s motion" author="tankslosh" version="0.1.0" generationTool="tankslosh fmi2 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="tankslosh.vehicle" guid="{643e66cc-2f59-52f0-7e85-89f909a1eb9d}" description="Vehicle carrying a liquid tank: takes the wrench of the liquid on the tank, returns the tank&apos;s motion" author="tankslosh" version="0.1.0" generationTool="tankslosh fmi2 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="vehicle" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="2" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="kg">
@@ -46,6 +46,9 @@
     </Unit>
     <Unit name="rad">
       <BaseUnit rad="1"/>
+    </Unit>
+    <Unit name="kg.m">
+      <BaseUnit kg="1" m="1"/>
     </Unit>
   </UnitDefinitions>
   <TypeDefinitions>
@@ -504,6 +507,174 @@
     <ScalarVariable name="platform.angle" valueReference="104" description="Tilt angle of the tilt table, left side up (0 for the other maneuvers)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad"/>
     </ScalarVariable>
+    <!-- 108 -->
+    <ScalarVariable name="impulse.f[1]" valueReference="105" description="Force of the liquid on the tank at zero tank acceleration, W0 (impulsive-mass port; add to wrench.f, do not connect both) (world frame), x component" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <!-- 109 -->
+    <ScalarVariable name="impulse.f[2]" valueReference="106" description="Force of the liquid on the tank at zero tank acceleration, W0 (impulsive-mass port; add to wrench.f, do not connect both) (world frame), y component" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <!-- 110 -->
+    <ScalarVariable name="impulse.f[3]" valueReference="107" description="Force of the liquid on the tank at zero tank acceleration, W0 (impulsive-mass port; add to wrench.f, do not connect both) (world frame), z component" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <!-- 111 -->
+    <ScalarVariable name="impulse.t[1]" valueReference="108" description="Torque of the liquid about the tank origin at zero tank acceleration, W0 (impulsive-mass port) (world frame), x component" causality="input" variability="continuous">
+      <Real unit="N.m" start="0.0"/>
+    </ScalarVariable>
+    <!-- 112 -->
+    <ScalarVariable name="impulse.t[2]" valueReference="109" description="Torque of the liquid about the tank origin at zero tank acceleration, W0 (impulsive-mass port) (world frame), y component" causality="input" variability="continuous">
+      <Real unit="N.m" start="0.0"/>
+    </ScalarVariable>
+    <!-- 113 -->
+    <ScalarVariable name="impulse.t[3]" valueReference="110" description="Torque of the liquid about the tank origin at zero tank acceleration, W0 (impulsive-mass port) (world frame), z component" causality="input" variability="continuous">
+      <Real unit="N.m" start="0.0"/>
+    </ScalarVariable>
+    <!-- 114 -->
+    <ScalarVariable name="impulse.mass[1]" valueReference="111" description="Impulsive mass of the liquid, -df1/da1 (tank axes, about the tank origin; row-major 6 x 6): carried on the tank body (truck)" causality="input" variability="continuous">
+      <Real unit="kg" start="0.0"/>
+    </ScalarVariable>
+    <!-- 115 -->
+    <ScalarVariable name="impulse.mass[2]" valueReference="112" description="Impulsive mass of the liquid, -df1/da2 (tank axes, about the tank origin; row-major 6 x 6): carried on the tank body (truck)" causality="input" variability="continuous">
+      <Real unit="kg" start="0.0"/>
+    </ScalarVariable>
+    <!-- 116 -->
+    <ScalarVariable name="impulse.mass[3]" valueReference="113" description="Impulsive mass of the liquid, -df1/da3 (tank axes, about the tank origin; row-major 6 x 6): carried on the tank body (truck)" causality="input" variability="continuous">
+      <Real unit="kg" start="0.0"/>
+    </ScalarVariable>
+    <!-- 117 -->
+    <ScalarVariable name="impulse.mass[4]" valueReference="114" description="Impulsive mass of the liquid, -df1/ddw1 (tank axes, about the tank origin; row-major 6 x 6): carried on the tank body (truck)" causality="input" variability="continuous">
+      <Real unit="kg.m" start="0.0"/>
+    </ScalarVariable>
+    <!-- 118 -->
+    <ScalarVariable name="impulse.mass[5]" valueReference="115" description="Impulsive mass of the liquid, -df1/ddw2 (tank axes, about the tank origin; row-major 6 x 6): carried on the tank body (truck)" causality="input" variability="continuous">
+      <Real unit="kg.m" start="0.0"/>
+    </ScalarVariable>
+    <!-- 119 -->
+    <ScalarVariable name="impulse.mass[6]" valueReference="116" description="Impulsive mass of the liquid, -df1/ddw3 (tank axes, about the tank origin; row-major 6 x 6): carried on the tank body (truck)" causality="input" variability="continuous">
+      <Real unit="kg.m" start="0.0"/>
+    </ScalarVariable>
+    <!-- 120 -->
+    <ScalarVariable name="impulse.mass[7]" valueReference="117" description="Impulsive mass of the liquid, -df2/da1 (tank axes, about the tank origin; row-major 6 x 6): carried on the tank body (truck)" causality="input" variability="continuous">
+      <Real unit="kg" start="0.0"/>
+    </ScalarVariable>
+    <!-- 121 -->
+    <ScalarVariable name="impulse.mass[8]" valueReference="118" description="Impulsive mass of the liquid, -df2/da2 (tank axes, about the tank origin; row-major 6 x 6): carried on the tank body (truck)" causality="input" variability="continuous">
+      <Real unit="kg" start="0.0"/>
+    </ScalarVariable>
+    <!-- 122 -->
+    <ScalarVariable name="impulse.mass[9]" valueReference="119" description="Impulsive mass of the liquid, -df2/da3 (tank axes, about the tank origin; row-major 6 x 6): carried on the tank body (truck)" causality="input" variability="continuous">
+      <Real unit="kg" start="0.0"/>
+    </ScalarVariable>
+    <!-- 123 -->
+    <ScalarVariable name="impulse.mass[10]" valueReference="120" description="Impulsive mass of the liquid, -df2/ddw1 (tank axes, about the tank origin; row-major 6 x 6): carried on the tank body (truck)" causality="input" variability="continuous">
+      <Real unit="kg.m" start="0.0"/>
+    </ScalarVariable>
+    <!-- 124 -->
+    <ScalarVariable name="impulse.mass[11]" valueReference="121" description="Impulsive mass of the liquid, -df2/ddw2 (tank axes, about the tank origin; row-major 6 x 6): carried on the tank body (truck)" causality="input" variability="continuous">
+      <Real unit="kg.m" start="0.0"/>
+    </ScalarVariable>
+    <!-- 125 -->
+    <ScalarVariable name="impulse.mass[12]" valueReference="122" description="Impulsive mass of the liquid, -df2/ddw3 (tank axes, about the tank origin; row-major 6 x 6): carried on the tank body (truck)" causality="input" variability="continuous">
+      <Real unit="kg.m" start="0.0"/>
+    </ScalarVariable>
+    <!-- 126 -->
+    <ScalarVariable name="impulse.mass[13]" valueReference="123" description="Impulsive mass of the liquid, -df3/da1 (tank axes, about the tank origin; row-major 6 x 6): carried on the tank body (truck)" causality="input" variability="continuous">
+      <Real unit="kg" start="0.0"/>
+    </ScalarVariable>
+    <!-- 127 -->
+    <ScalarVariable name="impulse.mass[14]" valueReference="124" description="Impulsive mass of the liquid, -df3/da2 (tank axes, about the tank origin; row-major 6 x 6): carried on the tank body (truck)" causality="input" variability="continuous">
+      <Real unit="kg" start="0.0"/>
+    </ScalarVariable>
+    <!-- 128 -->
+    <ScalarVariable name="impulse.mass[15]" valueReference="125" description="Impulsive mass of the liquid, -df3/da3 (tank axes, about the tank origin; row-major 6 x 6): carried on the tank body (truck)" causality="input" variability="continuous">
+      <Real unit="kg" start="0.0"/>
+    </ScalarVariable>
+    <!-- 129 -->
+    <ScalarVariable name="impulse.mass[16]" valueReference="126" description="Impulsive mass of the liquid, -df3/ddw1 (tank axes, about the tank origin; row-major 6 x 6): carried on the tank body (truck)" causality="input" variability="continuous">
+      <Real unit="kg.m" start="0.0"/>
+    </ScalarVariable>
+    <!-- 130 -->
+    <ScalarVariable name="impulse.mass[17]" valueReference="127" description="Impulsive mass of the liquid, -df3/ddw2 (tank axes, about the tank origin; row-major 6 x 6): carried on the tank body (truck)" causality="input" variability="continuous">
+      <Real unit="kg.m" start="0.0"/>
+    </ScalarVariable>
+    <!-- 131 -->
+    <ScalarVariable name="impulse.mass[18]" valueReference="128" description="Impulsive mass of the liquid, -df3/ddw3 (tank axes, about the tank origin; row-major 6 x 6): carried on the tank body (truck)" causality="input" variability="continuous">
+      <Real unit="kg.m" start="0.0"/>
+    </ScalarVariable>
+    <!-- 132 -->
+    <ScalarVariable name="impulse.mass[19]" valueReference="129" description="Impulsive mass of the liquid, -dt1/da1 (tank axes, about the tank origin; row-major 6 x 6): carried on the tank body (truck)" causality="input" variability="continuous">
+      <Real unit="kg.m" start="0.0"/>
+    </ScalarVariable>
+    <!-- 133 -->
+    <ScalarVariable name="impulse.mass[20]" valueReference="130" description="Impulsive mass of the liquid, -dt1/da2 (tank axes, about the tank origin; row-major 6 x 6): carried on the tank body (truck)" causality="input" variability="continuous">
+      <Real unit="kg.m" start="0.0"/>
+    </ScalarVariable>
+    <!-- 134 -->
+    <ScalarVariable name="impulse.mass[21]" valueReference="131" description="Impulsive mass of the liquid, -dt1/da3 (tank axes, about the tank origin; row-major 6 x 6): carried on the tank body (truck)" causality="input" variability="continuous">
+      <Real unit="kg.m" start="0.0"/>
+    </ScalarVariable>
+    <!-- 135 -->
+    <ScalarVariable name="impulse.mass[22]" valueReference="132" description="Impulsive mass of the liquid, -dt1/ddw1 (tank axes, about the tank origin; row-major 6 x 6): carried on the tank body (truck)" causality="input" variability="continuous">
+      <Real unit="kg.m2" start="0.0"/>
+    </ScalarVariable>
+    <!-- 136 -->
+    <ScalarVariable name="impulse.mass[23]" valueReference="133" description="Impulsive mass of the liquid, -dt1/ddw2 (tank axes, about the tank origin; row-major 6 x 6): carried on the tank body (truck)" causality="input" variability="continuous">
+      <Real unit="kg.m2" start="0.0"/>
+    </ScalarVariable>
+    <!-- 137 -->
+    <ScalarVariable name="impulse.mass[24]" valueReference="134" description="Impulsive mass of the liquid, -dt1/ddw3 (tank axes, about the tank origin; row-major 6 x 6): carried on the tank body (truck)" causality="input" variability="continuous">
+      <Real unit="kg.m2" start="0.0"/>
+    </ScalarVariable>
+    <!-- 138 -->
+    <ScalarVariable name="impulse.mass[25]" valueReference="135" description="Impulsive mass of the liquid, -dt2/da1 (tank axes, about the tank origin; row-major 6 x 6): carried on the tank body (truck)" causality="input" variability="continuous">
+      <Real unit="kg.m" start="0.0"/>
+    </ScalarVariable>
+    <!-- 139 -->
+    <ScalarVariable name="impulse.mass[26]" valueReference="136" description="Impulsive mass of the liquid, -dt2/da2 (tank axes, about the tank origin; row-major 6 x 6): carried on the tank body (truck)" causality="input" variability="continuous">
+      <Real unit="kg.m" start="0.0"/>
+    </ScalarVariable>
+    <!-- 140 -->
+    <ScalarVariable name="impulse.mass[27]" valueReference="137" description="Impulsive mass of the liquid, -dt2/da3 (tank axes, about the tank origin; row-major 6 x 6): carried on the tank body (truck)" causality="input" variability="continuous">
+      <Real unit="kg.m" start="0.0"/>
+    </ScalarVariable>
+    <!-- 141 -->
+    <ScalarVariable name="impulse.mass[28]" valueReference="138" description="Impulsive mass of the liquid, -dt2/ddw1 (tank axes, about the tank origin; row-major 6 x 6): carried on the tank body (truck)" causality="input" variability="continuous">
+      <Real unit="kg.m2" start="0.0"/>
+    </ScalarVariable>
+    <!-- 142 -->
+    <ScalarVariable name="impulse.mass[29]" valueReference="139" description="Impulsive mass of the liquid, -dt2/ddw2 (tank axes, about the tank origin; row-major 6 x 6): carried on the tank body (truck)" causality="input" variability="continuous">
+      <Real unit="kg.m2" start="0.0"/>
+    </ScalarVariable>
+    <!-- 143 -->
+    <ScalarVariable name="impulse.mass[30]" valueReference="140" description="Impulsive mass of the liquid, -dt2/ddw3 (tank axes, about the tank origin; row-major 6 x 6): carried on the tank body (truck)" causality="input" variability="continuous">
+      <Real unit="kg.m2" start="0.0"/>
+    </ScalarVariable>
+    <!-- 144 -->
+    <ScalarVariable name="impulse.mass[31]" valueReference="141" description="Impulsive mass of the liquid, -dt3/da1 (tank axes, about the tank origin; row-major 6 x 6): carried on the tank body (truck)" causality="input" variability="continuous">
+      <Real unit="kg.m" start="0.0"/>
+    </ScalarVariable>
+    <!-- 145 -->
+    <ScalarVariable name="impulse.mass[32]" valueReference="142" description="Impulsive mass of the liquid, -dt3/da2 (tank axes, about the tank origin; row-major 6 x 6): carried on the tank body (truck)" causality="input" variability="continuous">
+      <Real unit="kg.m" start="0.0"/>
+    </ScalarVariable>
+    <!-- 146 -->
+    <ScalarVariable name="impulse.mass[33]" valueReference="143" description="Impulsive mass of the liquid, -dt3/da3 (tank axes, about the tank origin; row-major 6 x 6): carried on the tank body (truck)" causality="input" variability="continuous">
+      <Real unit="kg.m" start="0.0"/>
+    </ScalarVariable>
+    <!-- 147 -->
+    <ScalarVariable name="impulse.mass[34]" valueReference="144" description="Impulsive mass of the liquid, -dt3/ddw1 (tank axes, about the tank origin; row-major 6 x 6): carried on the tank body (truck)" causality="input" variability="continuous">
+      <Real unit="kg.m2" start="0.0"/>
+    </ScalarVariable>
+    <!-- 148 -->
+    <ScalarVariable name="impulse.mass[35]" valueReference="145" description="Impulsive mass of the liquid, -dt3/ddw2 (tank axes, about the tank origin; row-major 6 x 6): carried on the tank body (truck)" causality="input" variability="continuous">
+      <Real unit="kg.m2" start="0.0"/>
+    </ScalarVariable>
+    <!-- 149 -->
+    <ScalarVariable name="impulse.mass[36]" valueReference="146" description="Impulsive mass of the liquid, -dt3/ddw3 (tank axes, about the tank origin; row-major 6 x 6): carried on the tank body (truck)" causality="input" variability="continuous">
+      <Real unit="kg.m2" start="0.0"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -520,12 +691,12 @@
       <Unknown index="55" dependencies=""/>
       <Unknown index="56" dependencies=""/>
       <Unknown index="57" dependencies=""/>
-      <Unknown index="58" dependencies="39 40 41 42 43 44"/>
-      <Unknown index="59" dependencies="39 40 41 42 43 44"/>
-      <Unknown index="60" dependencies="39 40 41 42 43 44"/>
-      <Unknown index="61" dependencies="39 40 41 42 43 44"/>
-      <Unknown index="62" dependencies="39 40 41 42 43 44"/>
-      <Unknown index="63" dependencies="39 40 41 42 43 44"/>
+      <Unknown index="58" dependencies="39 40 41 42 43 44 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149"/>
+      <Unknown index="59" dependencies="39 40 41 42 43 44 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149"/>
+      <Unknown index="60" dependencies="39 40 41 42 43 44 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149"/>
+      <Unknown index="61" dependencies="39 40 41 42 43 44 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149"/>
+      <Unknown index="62" dependencies="39 40 41 42 43 44 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149"/>
+      <Unknown index="63" dependencies="39 40 41 42 43 44 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149"/>
       <Unknown index="64" dependencies=""/>
       <Unknown index="65" dependencies=""/>
       <Unknown index="66" dependencies=""/>
@@ -585,12 +756,12 @@
       <Unknown index="55" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
       <Unknown index="56" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
       <Unknown index="57" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
-      <Unknown index="58" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44"/>
-      <Unknown index="59" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44"/>
-      <Unknown index="60" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44"/>
-      <Unknown index="61" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44"/>
-      <Unknown index="62" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44"/>
-      <Unknown index="63" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44"/>
+      <Unknown index="58" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149"/>
+      <Unknown index="59" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149"/>
+      <Unknown index="60" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149"/>
+      <Unknown index="61" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149"/>
+      <Unknown index="62" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149"/>
+      <Unknown index="63" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38 39 40 41 42 43 44 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134 135 136 137 138 139 140 141 142 143 144 145 146 147 148 149"/>
       <Unknown index="64" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
       <Unknown index="65" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>
       <Unknown index="66" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32 33 34 35 36 37 38"/>

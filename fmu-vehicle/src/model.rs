@@ -4,6 +4,7 @@
 //! from the table, [`ports`]), integrates with the shared generalized-alpha
 //! integrator and writes the tank's motion.
 
+mod impulse;
 mod ports;
 mod spring_tank;
 #[cfg(test)]
@@ -43,14 +44,20 @@ impl Run {
 
     fn initialize(&mut self, values: &Values) -> Result<(), ModelError> {
         match self {
-            Run::SpringTank(r) => r.initialize(values),
+            Run::SpringTank(r) => {
+                impulse::refuse_impulse(values, "vehicle = spring_tank")?;
+                r.initialize(values)
+            }
             Run::Truck(r) => r.initialize(values),
         }
     }
 
     fn step(&mut self, values: &Values, step: &Step) -> Result<(), ModelError> {
         match self {
-            Run::SpringTank(r) => r.step(values, step),
+            Run::SpringTank(r) => {
+                impulse::refuse_impulse(values, "vehicle = spring_tank")?;
+                r.step(values, step)
+            }
             Run::Truck(r) => r.step(values, step),
         }
     }

@@ -8,6 +8,8 @@ use std::sync::OnceLock;
 use fmi2::description::{DefaultExperiment, EnumerationType};
 use fmi2::slave::{leak, Capabilities, Depends, ModelInfo, Var, VariableTable};
 
+use dynamics::impulse;
+
 use crate::spring_tank::SpringTankParams;
 use crate::truck::{Maneuver, Road, Speed, TruckParams};
 
@@ -142,7 +144,7 @@ fn variables() -> Vec<Var> {
     v.extend(output_vector("tank.w", "Angular velocity of the tank", "rad/s", nothing));
     // The accelerations follow from the wrench at once (M v̇ + C_qᵀλ = Q(wrench)):
     // direct feedthrough. The spring tank uses only f_x and f_y; the truck all six.
-    let wrench = || Depends::On(WRENCH_INPUTS.to_vec());
+    let wrench = || Depends::On(load_inputs());
     v.extend(output_vector("tank.a", "Acceleration of the tank origin", "m/s2", |_| wrench()));
     v.extend(output_vector("tank.dw", "Angular acceleration of the tank", "rad/s2", |_| wrench()));
     for (i, axis) in ["x", "y"].into_iter().enumerate() {
@@ -162,6 +164,8 @@ fn variables() -> Vec<Var> {
         Depends::Nothing,
     ));
     v.extend(truck_outputs());
+    // Last, so that the value references of the variables before keep theirs.
+    v.extend(impulse_inputs());
     v
 }
 
@@ -220,6 +224,41 @@ fn bounded(vars: Vec<Var>) -> Vec<Var> {
 /// The six wrench inputs, on which the accelerations depend directly.
 const WRENCH_INPUTS: [&str; 6] =
     ["wrench.f[1]", "wrench.f[2]", "wrench.f[3]", "wrench.t[1]", "wrench.t[2]", "wrench.t[3]"];
+
+/// The wrench inputs and the impulsive-mass port's, on all of which the accelerations
+/// depend directly.
+fn load_inputs() -> Vec<&'static str> {
+    let rest = [
+        "impulse.f[1]",
+        "impulse.f[2]",
+        "impulse.f[3]",
+        "impulse.t[1]",
+        "impulse.t[2]",
+        "impulse.t[3]",
+    ];
+    let mass = (0..impulse::MASS_ENTRIES).map(|k| leak(impulse::mass_name(k)));
+    WRENCH_INPUTS.into_iter().chain(rest).chain(mass).collect()
+}
+
+/// The optional impulsive-mass port ([`dynamics::impulse`]): W₀ and the liquid's
+/// impulsive mass M, which the truck carries on its tank body (zero: not connected).
+fn impulse_inputs() -> Vec<Var> {
+    let mut v = input_vector(
+        "impulse.f",
+        "Force of the liquid on the tank at zero tank acceleration, W0 (impulsive-mass port; add to wrench.f, do not connect both)",
+        "N",
+    );
+    v.extend(input_vector(
+        "impulse.t",
+        "Torque of the liquid about the tank origin at zero tank acceleration, W0 (impulsive-mass port)",
+        "N.m",
+    ));
+    v.extend((0..impulse::MASS_ENTRIES).map(|k| {
+        let what = format!("{}: carried on the tank body (truck)", impulse::mass_description(k));
+        Var::input(leak(impulse::mass_name(k)), leak(what), impulse::mass_unit(k), 0.0)
+    }));
+    v
+}
 
 /// Parameters of the truck and its maneuver (defaults: the thesis's, see
 /// [`Maneuver`] and [`TruckParams`]).

@@ -4,6 +4,7 @@
 
 use std::sync::OnceLock;
 
+use dynamics::impulse::ImpulsePort;
 use dynamics::port::{TankPort, WrenchPort};
 use fmi2::slave::{ModelError, VariableTable};
 
@@ -27,6 +28,8 @@ pub(super) struct Ports {
     /// The tank port's motion (outputs) and wrench (inputs), DESIGN.md's contract.
     pub(super) tank: TankPort,
     pub(super) wrench: WrenchPort,
+    /// The optional impulsive-mass port (`impulse.*`, [`dynamics::impulse`]).
+    pub(super) impulse: ImpulsePort,
     pub(super) spring: [u32; 2],
     pub(super) energy: u32,
     // The truck.
@@ -82,6 +85,7 @@ impl Ports {
             rho_inf: real("solver.rho_inf")?,
             tank: TankPort::resolve("tank", real)?,
             wrench: WrenchPort::resolve("wrench", real)?,
+            impulse: ImpulsePort::resolve(real)?,
             spring: t.find_real_vector("spring.force")?,
             energy: real("vehicle.energy")?,
             maneuver: t.find_integer("maneuver")?,

@@ -13,9 +13,10 @@ use fmi2::slave::{
 use nalgebra::{Vector3, Vector4};
 
 use dynamics::multibody::rotation;
-use dynamics::port::{TankMotion, Wrench};
+use dynamics::port::TankMotion;
 use dynamics::{State, System};
 
+use super::impulse::{check_mass, TankLoad};
 use super::ports::{invalid, ports, Ports};
 use super::validity::Validity;
 use crate::solver::Solver;
@@ -32,6 +33,11 @@ const IDENTITY: Vector4<f64> = Vector4::new(1.0, 0.0, 0.0, 0.0);
 /// rounding, and 1e4 N (a few percent of the truck's weight) keeps the cancellation
 /// at ~1e-15 of the accelerations' size.
 const SEED_NORM: f64 = 1e4;
+
+/// Norm of the scaled seed along the impulsive mass \[kg\]: 1 kg against the truck's
+/// 15 t and a liquid's tonnes, so the central difference's O(δ²) error is ~1e-8 of the
+/// derivative while the difference of the accelerations stays well above rounding.
+const MASS_SEED_NORM: f64 = 1.0;
 
 /// Time step \[s\] of the output derivatives' differences along the trajectory: the
 /// truncation error ε² y'''/6 stays below 1e-6 of the outputs for the truck's
@@ -187,8 +193,7 @@ impl TruckRun {
     /// weight of a coupled liquid), moving at the initial speed with every wheel
     /// rolling freely.
     pub(super) fn from(values: &Values) -> Result<TruckRun, ModelError> {
-        let zero = InputDerivatives::zero(values.real.len());
-        let static_load = -Self::wrench_at(values, &zero, 0.0).force.z;
+        let static_load = -TankLoad::now(values).wrench.force.z;
         Self::with_static_load(values, static_load)
     }
 
@@ -235,14 +240,12 @@ impl TruckRun {
         (truck, &mut self.solver, &mut self.state)
     }
 
-    /// The wrench inputs at τ into the current step.
-    fn wrench_at(values: &Values, inputs: &InputDerivatives, tau: f64) -> Wrench {
-        ports().wrench.read(|vr| inputs.value_at(values, vr as usize, tau))
-    }
-
-    /// The wrench `w` (world axes) at the tank origin at time `t` of the maneuver's
-    /// clock; on a tilt table, in the platform's axes, with gravity tilted there.
-    fn apply(truck: &mut Truck, offset: Vector3<f64>, w: &Wrench, t: f64) {
+    /// The load `l` at the tank origin at time `t` of the maneuver's clock: its wrench
+    /// (world axes; on a tilt table, in the platform's axes, with gravity tilted there)
+    /// and its impulsive mass (tank axes, the same on a tilt table).
+    fn apply(truck: &mut Truck, offset: Vector3<f64>, l: &TankLoad, t: f64) {
+        let w = &l.wrench;
+        truck.mb.set_load_mass(truck.sprung, l.mass);
         let w = match truck.maneuver.and_then(|m| m.platform) {
             Some(p) => {
                 truck.mb.gravity = p.gravity(t, Vector3::new(0.0, 0.0, -STANDARD_GRAVITY));
@@ -255,10 +258,13 @@ impl TruckRun {
 
     /// Consistent accelerations at the start, from the current inputs.
     pub(super) fn initialize(&mut self, values: &Values) -> Result<(), ModelError> {
-        let wrench = Self::wrench_at(values, &InputDerivatives::zero(values.real.len()), 0.0);
+        let load = TankLoad::now(values);
+        if let Some(m) = &load.mass {
+            check_mass(m)?;
+        }
         let offset = self.tank_offset;
         let (truck, solver, state) = self.truck_and_solver();
-        Self::apply(truck, offset, &wrench, state.t);
+        Self::apply(truck, offset, &load, state.t);
         solver
             .initialize(&mut truck.mb, state)
             .map_err(|e| invalid(format!("initial state: {}", dynamics::chain(&e))))?;
@@ -278,7 +284,11 @@ impl TruckRun {
         for k in 1..=n {
             let tau = if k == n { step.h } else { step.h * k as f64 / n as f64 };
             let target = if k == n { t_end } else { t0 + tau };
-            Self::apply(truck, offset, &Self::wrench_at(values, step.inputs, tau), target);
+            let load = TankLoad::at(values, step.inputs, tau);
+            if let Some(m) = &load.mass {
+                check_mass(m)?;
+            }
+            Self::apply(truck, offset, &load, target);
             match solver.integrate_to(&mut truck.mb, state, target) {
                 Ok(_) => {}
                 Err(e @ dynamics::Error::NewtonFailure { .. }) => {
@@ -429,11 +439,11 @@ impl TruckRun {
         Ok(())
     }
 
-    /// Consistent accelerations at (t, q, v) of `state` under `wrench`, on a fresh
+    /// Consistent accelerations at (t, q, v) of `state` under `load`, on a fresh
     /// truck and integrator (the query methods take `&self`).
-    fn accelerations(&self, state: &State, wrench: &Wrench) -> Result<State, ModelError> {
+    fn accelerations(&self, state: &State, load: &TankLoad) -> Result<State, ModelError> {
         let mut truck = self.build();
-        Self::apply(&mut truck, self.tank_offset, wrench, state.t);
+        Self::apply(&mut truck, self.tank_offset, load, state.t);
         let mut solver = self.solver.clone();
         let mut s = state.clone();
         solver.initialize(&mut truck.mb, &mut s).map_err(|e| {
@@ -442,9 +452,11 @@ impl TruckRun {
         Ok(s)
     }
 
-    /// J·seed for tank.a and tank.dw over the wrench inputs (every other pair is 0):
-    /// the accelerations are affine in the wrench at fixed (t, q, v), so one scaled
-    /// difference of two consistent-acceleration solves is exact up to rounding.
+    /// J·seed for tank.a and tank.dw over the wrench inputs and the impulsive-mass port
+    /// (every other pair is 0): the accelerations are affine in the wrench at fixed
+    /// (t, q, v), so one scaled difference of two consistent-acceleration solves is exact
+    /// up to rounding; along the impulsive mass, in which they are not, a central
+    /// difference of [`MASS_SEED_NORM`].
     pub(super) fn directional_derivative(
         &self,
         values: &Values,
@@ -453,26 +465,42 @@ impl TruckRun {
     ) -> Result<(), ModelError> {
         let p = ports();
         let wrench_vrs = [p.wrench.force, p.wrench.torque].concat();
-        let mut seed = [0.0; 6];
+        let rest_vrs = [p.impulse.rest.force, p.impulse.rest.torque].concat();
+        let (mut seed, mut mass_seed) = ([0.0; 6], [0.0; 36]);
         for (&known, &s) in d.knowns.iter().zip(d.seed) {
-            if let Some(k) = wrench_vrs.iter().position(|&vr| vr == known) {
-                seed[k] += s;
+            if let Some(k) = wrench_vrs.iter().chain(&rest_vrs).position(|&vr| vr == known) {
+                seed[k % 6] += s;
+            } else if let Some(k) = p.impulse.mass.iter().position(|&vr| vr == known) {
+                mass_seed[k] += s;
             }
         }
         out.fill(0.0);
-        let norm = seed.iter().map(|s| s * s).sum::<f64>().sqrt();
-        if norm == 0.0 {
+        let norm = |v: &[f64]| v.iter().map(|s| s * s).sum::<f64>().sqrt();
+        let (norm_w, norm_m) = (norm(&seed), norm(&mass_seed));
+        if norm_w == 0.0 && norm_m == 0.0 {
             return Ok(());
         }
-        let scale = SEED_NORM / norm;
-        let base = Self::wrench_at(values, &InputDerivatives::zero(values.real.len()), 0.0);
-        let pushed = Wrench {
-            force: base.force + Vector3::from_fn(|k, _| scale * seed[k]),
-            torque: base.torque + Vector3::from_fn(|k, _| scale * seed[3 + k]),
+        let base = TankLoad::now(values);
+        let pushed = |scale: f64| {
+            let mut l = base;
+            l.wrench.force += Vector3::from_fn(|k, _| scale * seed[k]);
+            l.wrench.torque += Vector3::from_fn(|k, _| scale * seed[3 + k]);
+            if norm_m > 0.0 {
+                let m = l.mass.unwrap_or_default()
+                    + nalgebra::Matrix6::from_row_slice(&mass_seed) * scale;
+                l.mass = Some(m);
+            }
+            l
+        };
+        let (lo, hi, scale) = if norm_m > 0.0 {
+            let scale = MASS_SEED_NORM / norm_m;
+            (pushed(-scale), pushed(scale), 2.0 * scale)
+        } else {
+            (base, pushed(SEED_NORM / norm_w), SEED_NORM / norm_w)
         };
         let truck = self.build();
         let (a0, a1) =
-            (self.accelerations(&self.state, &base)?, self.accelerations(&self.state, &pushed)?);
+            (self.accelerations(&self.state, &lo)?, self.accelerations(&self.state, &hi)?);
         let (m0, m1) = (self.tank_motion(&truck, &a0), self.tank_motion(&truck, &a1));
         for (o, &unknown) in out.iter_mut().zip(d.unknowns) {
             for i in 0..3 {
@@ -503,7 +531,7 @@ impl TruckRun {
             x.q[i] += tau * v + tau * tau / 2.0 * a + tau.powi(3) / 6.0 * j;
             x.v[i] += tau * a + tau * tau / 2.0 * j;
         }
-        self.accelerations(&x, &Self::wrench_at(values, inputs, tau))
+        self.accelerations(&x, &TankLoad::at(values, inputs, tau))
     }
 
     /// d^k/dt^k (k = 1, 2) of outputs by central differences along the trajectory over
