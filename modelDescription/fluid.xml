@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="tankslosh.fluid" guid="{83aeb3a1-6eca-ebd6-0373-14c49453e516}" description="Liquid cargo in a vehicle tank: takes the tank&apos;s motion, returns the wrench of the liquid on the tank" author="tankslosh" version="0.1.0" generationTool="tankslosh fmi2 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="tankslosh.fluid" guid="{24518b9d-b326-2ac4-ffa7-e744c17d5e64}" description="Liquid cargo in a vehicle tank: takes the tank&apos;s motion, returns the wrench of the liquid on the tank" author="tankslosh" version="0.1.0" generationTool="tankslosh fmi2 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="fluid" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="2" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -49,6 +49,9 @@
     </Unit>
     <Unit name="rad">
       <BaseUnit rad="1"/>
+    </Unit>
+    <Unit name="kg.m">
+      <BaseUnit kg="1" m="1"/>
     </Unit>
   </UnitDefinitions>
   <TypeDefinitions>
@@ -460,6 +463,174 @@
     <ScalarVariable name="pendulum.damping" valueReference="80" description="pendulum: damping ratio of both sloshing modes; 0: the wall&apos;s Stokes layer for liquid.viscosity, each mode at its own frequency (about 2.4e-4 for water half-filling the truck&apos;s tank)" causality="parameter" variability="fixed" initial="exact">
       <Real min="0.0" max="1.0" start="0.0"/>
     </ScalarVariable>
+    <!-- 95 -->
+    <ScalarVariable name="impulse.f[1]" valueReference="81" description="Force of the liquid on the tank at zero tank acceleration, W0 = W + B M B^T (a, dw) (world frame; impulsive-mass port), x component" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="10000.0"/>
+    </ScalarVariable>
+    <!-- 96 -->
+    <ScalarVariable name="impulse.f[2]" valueReference="82" description="Force of the liquid on the tank at zero tank acceleration, W0 = W + B M B^T (a, dw) (world frame; impulsive-mass port), y component" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="10000.0"/>
+    </ScalarVariable>
+    <!-- 97 -->
+    <ScalarVariable name="impulse.f[3]" valueReference="83" description="Force of the liquid on the tank at zero tank acceleration, W0 = W + B M B^T (a, dw) (world frame; impulsive-mass port), z component" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N" nominal="10000.0"/>
+    </ScalarVariable>
+    <!-- 98 -->
+    <ScalarVariable name="impulse.t[1]" valueReference="84" description="Torque of the liquid about the tank origin at zero tank acceleration, W0 (world frame; impulsive-mass port), x component" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" nominal="10000.0"/>
+    </ScalarVariable>
+    <!-- 99 -->
+    <ScalarVariable name="impulse.t[2]" valueReference="85" description="Torque of the liquid about the tank origin at zero tank acceleration, W0 (world frame; impulsive-mass port), y component" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" nominal="10000.0"/>
+    </ScalarVariable>
+    <!-- 100 -->
+    <ScalarVariable name="impulse.t[3]" valueReference="86" description="Torque of the liquid about the tank origin at zero tank acceleration, W0 (world frame; impulsive-mass port), z component" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m" nominal="10000.0"/>
+    </ScalarVariable>
+    <!-- 101 -->
+    <ScalarVariable name="impulse.mass[1]" valueReference="87" description="Impulsive mass of the liquid, -df1/da1 (tank axes, about the tank origin; row-major 6 x 6); 0 for ancf, ancf-ffr and modal" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg" nominal="10000.0"/>
+    </ScalarVariable>
+    <!-- 102 -->
+    <ScalarVariable name="impulse.mass[2]" valueReference="88" description="Impulsive mass of the liquid, -df1/da2 (tank axes, about the tank origin; row-major 6 x 6); 0 for ancf, ancf-ffr and modal" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg" nominal="10000.0"/>
+    </ScalarVariable>
+    <!-- 103 -->
+    <ScalarVariable name="impulse.mass[3]" valueReference="89" description="Impulsive mass of the liquid, -df1/da3 (tank axes, about the tank origin; row-major 6 x 6); 0 for ancf, ancf-ffr and modal" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg" nominal="10000.0"/>
+    </ScalarVariable>
+    <!-- 104 -->
+    <ScalarVariable name="impulse.mass[4]" valueReference="90" description="Impulsive mass of the liquid, -df1/ddw1 (tank axes, about the tank origin; row-major 6 x 6); 0 for ancf, ancf-ffr and modal" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg.m" nominal="10000.0"/>
+    </ScalarVariable>
+    <!-- 105 -->
+    <ScalarVariable name="impulse.mass[5]" valueReference="91" description="Impulsive mass of the liquid, -df1/ddw2 (tank axes, about the tank origin; row-major 6 x 6); 0 for ancf, ancf-ffr and modal" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg.m" nominal="10000.0"/>
+    </ScalarVariable>
+    <!-- 106 -->
+    <ScalarVariable name="impulse.mass[6]" valueReference="92" description="Impulsive mass of the liquid, -df1/ddw3 (tank axes, about the tank origin; row-major 6 x 6); 0 for ancf, ancf-ffr and modal" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg.m" nominal="10000.0"/>
+    </ScalarVariable>
+    <!-- 107 -->
+    <ScalarVariable name="impulse.mass[7]" valueReference="93" description="Impulsive mass of the liquid, -df2/da1 (tank axes, about the tank origin; row-major 6 x 6); 0 for ancf, ancf-ffr and modal" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg" nominal="10000.0"/>
+    </ScalarVariable>
+    <!-- 108 -->
+    <ScalarVariable name="impulse.mass[8]" valueReference="94" description="Impulsive mass of the liquid, -df2/da2 (tank axes, about the tank origin; row-major 6 x 6); 0 for ancf, ancf-ffr and modal" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg" nominal="10000.0"/>
+    </ScalarVariable>
+    <!-- 109 -->
+    <ScalarVariable name="impulse.mass[9]" valueReference="95" description="Impulsive mass of the liquid, -df2/da3 (tank axes, about the tank origin; row-major 6 x 6); 0 for ancf, ancf-ffr and modal" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg" nominal="10000.0"/>
+    </ScalarVariable>
+    <!-- 110 -->
+    <ScalarVariable name="impulse.mass[10]" valueReference="96" description="Impulsive mass of the liquid, -df2/ddw1 (tank axes, about the tank origin; row-major 6 x 6); 0 for ancf, ancf-ffr and modal" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg.m" nominal="10000.0"/>
+    </ScalarVariable>
+    <!-- 111 -->
+    <ScalarVariable name="impulse.mass[11]" valueReference="97" description="Impulsive mass of the liquid, -df2/ddw2 (tank axes, about the tank origin; row-major 6 x 6); 0 for ancf, ancf-ffr and modal" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg.m" nominal="10000.0"/>
+    </ScalarVariable>
+    <!-- 112 -->
+    <ScalarVariable name="impulse.mass[12]" valueReference="98" description="Impulsive mass of the liquid, -df2/ddw3 (tank axes, about the tank origin; row-major 6 x 6); 0 for ancf, ancf-ffr and modal" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg.m" nominal="10000.0"/>
+    </ScalarVariable>
+    <!-- 113 -->
+    <ScalarVariable name="impulse.mass[13]" valueReference="99" description="Impulsive mass of the liquid, -df3/da1 (tank axes, about the tank origin; row-major 6 x 6); 0 for ancf, ancf-ffr and modal" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg" nominal="10000.0"/>
+    </ScalarVariable>
+    <!-- 114 -->
+    <ScalarVariable name="impulse.mass[14]" valueReference="100" description="Impulsive mass of the liquid, -df3/da2 (tank axes, about the tank origin; row-major 6 x 6); 0 for ancf, ancf-ffr and modal" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg" nominal="10000.0"/>
+    </ScalarVariable>
+    <!-- 115 -->
+    <ScalarVariable name="impulse.mass[15]" valueReference="101" description="Impulsive mass of the liquid, -df3/da3 (tank axes, about the tank origin; row-major 6 x 6); 0 for ancf, ancf-ffr and modal" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg" nominal="10000.0"/>
+    </ScalarVariable>
+    <!-- 116 -->
+    <ScalarVariable name="impulse.mass[16]" valueReference="102" description="Impulsive mass of the liquid, -df3/ddw1 (tank axes, about the tank origin; row-major 6 x 6); 0 for ancf, ancf-ffr and modal" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg.m" nominal="10000.0"/>
+    </ScalarVariable>
+    <!-- 117 -->
+    <ScalarVariable name="impulse.mass[17]" valueReference="103" description="Impulsive mass of the liquid, -df3/ddw2 (tank axes, about the tank origin; row-major 6 x 6); 0 for ancf, ancf-ffr and modal" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg.m" nominal="10000.0"/>
+    </ScalarVariable>
+    <!-- 118 -->
+    <ScalarVariable name="impulse.mass[18]" valueReference="104" description="Impulsive mass of the liquid, -df3/ddw3 (tank axes, about the tank origin; row-major 6 x 6); 0 for ancf, ancf-ffr and modal" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg.m" nominal="10000.0"/>
+    </ScalarVariable>
+    <!-- 119 -->
+    <ScalarVariable name="impulse.mass[19]" valueReference="105" description="Impulsive mass of the liquid, -dt1/da1 (tank axes, about the tank origin; row-major 6 x 6); 0 for ancf, ancf-ffr and modal" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg.m" nominal="10000.0"/>
+    </ScalarVariable>
+    <!-- 120 -->
+    <ScalarVariable name="impulse.mass[20]" valueReference="106" description="Impulsive mass of the liquid, -dt1/da2 (tank axes, about the tank origin; row-major 6 x 6); 0 for ancf, ancf-ffr and modal" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg.m" nominal="10000.0"/>
+    </ScalarVariable>
+    <!-- 121 -->
+    <ScalarVariable name="impulse.mass[21]" valueReference="107" description="Impulsive mass of the liquid, -dt1/da3 (tank axes, about the tank origin; row-major 6 x 6); 0 for ancf, ancf-ffr and modal" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg.m" nominal="10000.0"/>
+    </ScalarVariable>
+    <!-- 122 -->
+    <ScalarVariable name="impulse.mass[22]" valueReference="108" description="Impulsive mass of the liquid, -dt1/ddw1 (tank axes, about the tank origin; row-major 6 x 6); 0 for ancf, ancf-ffr and modal" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg.m2" nominal="10000.0"/>
+    </ScalarVariable>
+    <!-- 123 -->
+    <ScalarVariable name="impulse.mass[23]" valueReference="109" description="Impulsive mass of the liquid, -dt1/ddw2 (tank axes, about the tank origin; row-major 6 x 6); 0 for ancf, ancf-ffr and modal" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg.m2" nominal="10000.0"/>
+    </ScalarVariable>
+    <!-- 124 -->
+    <ScalarVariable name="impulse.mass[24]" valueReference="110" description="Impulsive mass of the liquid, -dt1/ddw3 (tank axes, about the tank origin; row-major 6 x 6); 0 for ancf, ancf-ffr and modal" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg.m2" nominal="10000.0"/>
+    </ScalarVariable>
+    <!-- 125 -->
+    <ScalarVariable name="impulse.mass[25]" valueReference="111" description="Impulsive mass of the liquid, -dt2/da1 (tank axes, about the tank origin; row-major 6 x 6); 0 for ancf, ancf-ffr and modal" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg.m" nominal="10000.0"/>
+    </ScalarVariable>
+    <!-- 126 -->
+    <ScalarVariable name="impulse.mass[26]" valueReference="112" description="Impulsive mass of the liquid, -dt2/da2 (tank axes, about the tank origin; row-major 6 x 6); 0 for ancf, ancf-ffr and modal" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg.m" nominal="10000.0"/>
+    </ScalarVariable>
+    <!-- 127 -->
+    <ScalarVariable name="impulse.mass[27]" valueReference="113" description="Impulsive mass of the liquid, -dt2/da3 (tank axes, about the tank origin; row-major 6 x 6); 0 for ancf, ancf-ffr and modal" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg.m" nominal="10000.0"/>
+    </ScalarVariable>
+    <!-- 128 -->
+    <ScalarVariable name="impulse.mass[28]" valueReference="114" description="Impulsive mass of the liquid, -dt2/ddw1 (tank axes, about the tank origin; row-major 6 x 6); 0 for ancf, ancf-ffr and modal" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg.m2" nominal="10000.0"/>
+    </ScalarVariable>
+    <!-- 129 -->
+    <ScalarVariable name="impulse.mass[29]" valueReference="115" description="Impulsive mass of the liquid, -dt2/ddw2 (tank axes, about the tank origin; row-major 6 x 6); 0 for ancf, ancf-ffr and modal" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg.m2" nominal="10000.0"/>
+    </ScalarVariable>
+    <!-- 130 -->
+    <ScalarVariable name="impulse.mass[30]" valueReference="116" description="Impulsive mass of the liquid, -dt2/ddw3 (tank axes, about the tank origin; row-major 6 x 6); 0 for ancf, ancf-ffr and modal" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg.m2" nominal="10000.0"/>
+    </ScalarVariable>
+    <!-- 131 -->
+    <ScalarVariable name="impulse.mass[31]" valueReference="117" description="Impulsive mass of the liquid, -dt3/da1 (tank axes, about the tank origin; row-major 6 x 6); 0 for ancf, ancf-ffr and modal" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg.m" nominal="10000.0"/>
+    </ScalarVariable>
+    <!-- 132 -->
+    <ScalarVariable name="impulse.mass[32]" valueReference="118" description="Impulsive mass of the liquid, -dt3/da2 (tank axes, about the tank origin; row-major 6 x 6); 0 for ancf, ancf-ffr and modal" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg.m" nominal="10000.0"/>
+    </ScalarVariable>
+    <!-- 133 -->
+    <ScalarVariable name="impulse.mass[33]" valueReference="119" description="Impulsive mass of the liquid, -dt3/da3 (tank axes, about the tank origin; row-major 6 x 6); 0 for ancf, ancf-ffr and modal" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg.m" nominal="10000.0"/>
+    </ScalarVariable>
+    <!-- 134 -->
+    <ScalarVariable name="impulse.mass[34]" valueReference="120" description="Impulsive mass of the liquid, -dt3/ddw1 (tank axes, about the tank origin; row-major 6 x 6); 0 for ancf, ancf-ffr and modal" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg.m2" nominal="10000.0"/>
+    </ScalarVariable>
+    <!-- 135 -->
+    <ScalarVariable name="impulse.mass[35]" valueReference="121" description="Impulsive mass of the liquid, -dt3/ddw2 (tank axes, about the tank origin; row-major 6 x 6); 0 for ancf, ancf-ffr and modal" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg.m2" nominal="10000.0"/>
+    </ScalarVariable>
+    <!-- 136 -->
+    <ScalarVariable name="impulse.mass[36]" valueReference="122" description="Impulsive mass of the liquid, -dt3/ddw3 (tank axes, about the tank origin; row-major 6 x 6); 0 for ancf, ancf-ffr and modal" causality="output" variability="continuous" initial="calculated">
+      <Real unit="kg.m2" nominal="10000.0"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -485,6 +656,48 @@
       <Unknown index="88" dependencies="16 17 18 19 23 24 25 26 27 28 29 30 31 73 74 75 76 77 78 79 80 81 82 83 84"/>
       <Unknown index="89" dependencies="16 17 18 19 23 24 25 26 27 28 29 30 31 73 74 75 76 77 78 79 80 81 82 83 84"/>
       <Unknown index="90" dependencies="16 17 18 19 23 24 25 26 27 28 29 30 31 73 74 75 76 77 78 79 80 81 82 83 84"/>
+      <Unknown index="95" dependencies="16 17 18 19 23 24 25 26 27 28 29 30 31 73 74 75 76 77 78 79 80 81 82 83 84"/>
+      <Unknown index="96" dependencies="16 17 18 19 23 24 25 26 27 28 29 30 31 73 74 75 76 77 78 79 80 81 82 83 84"/>
+      <Unknown index="97" dependencies="16 17 18 19 23 24 25 26 27 28 29 30 31 73 74 75 76 77 78 79 80 81 82 83 84"/>
+      <Unknown index="98" dependencies="16 17 18 19 23 24 25 26 27 28 29 30 31 73 74 75 76 77 78 79 80 81 82 83 84"/>
+      <Unknown index="99" dependencies="16 17 18 19 23 24 25 26 27 28 29 30 31 73 74 75 76 77 78 79 80 81 82 83 84"/>
+      <Unknown index="100" dependencies="16 17 18 19 23 24 25 26 27 28 29 30 31 73 74 75 76 77 78 79 80 81 82 83 84"/>
+      <Unknown index="101" dependencies="16 17 18 19 23 24 25 26 27 28 29 30 31 73 74 75 76 77 78 79 80 81 82 83 84"/>
+      <Unknown index="102" dependencies="16 17 18 19 23 24 25 26 27 28 29 30 31 73 74 75 76 77 78 79 80 81 82 83 84"/>
+      <Unknown index="103" dependencies="16 17 18 19 23 24 25 26 27 28 29 30 31 73 74 75 76 77 78 79 80 81 82 83 84"/>
+      <Unknown index="104" dependencies="16 17 18 19 23 24 25 26 27 28 29 30 31 73 74 75 76 77 78 79 80 81 82 83 84"/>
+      <Unknown index="105" dependencies="16 17 18 19 23 24 25 26 27 28 29 30 31 73 74 75 76 77 78 79 80 81 82 83 84"/>
+      <Unknown index="106" dependencies="16 17 18 19 23 24 25 26 27 28 29 30 31 73 74 75 76 77 78 79 80 81 82 83 84"/>
+      <Unknown index="107" dependencies="16 17 18 19 23 24 25 26 27 28 29 30 31 73 74 75 76 77 78 79 80 81 82 83 84"/>
+      <Unknown index="108" dependencies="16 17 18 19 23 24 25 26 27 28 29 30 31 73 74 75 76 77 78 79 80 81 82 83 84"/>
+      <Unknown index="109" dependencies="16 17 18 19 23 24 25 26 27 28 29 30 31 73 74 75 76 77 78 79 80 81 82 83 84"/>
+      <Unknown index="110" dependencies="16 17 18 19 23 24 25 26 27 28 29 30 31 73 74 75 76 77 78 79 80 81 82 83 84"/>
+      <Unknown index="111" dependencies="16 17 18 19 23 24 25 26 27 28 29 30 31 73 74 75 76 77 78 79 80 81 82 83 84"/>
+      <Unknown index="112" dependencies="16 17 18 19 23 24 25 26 27 28 29 30 31 73 74 75 76 77 78 79 80 81 82 83 84"/>
+      <Unknown index="113" dependencies="16 17 18 19 23 24 25 26 27 28 29 30 31 73 74 75 76 77 78 79 80 81 82 83 84"/>
+      <Unknown index="114" dependencies="16 17 18 19 23 24 25 26 27 28 29 30 31 73 74 75 76 77 78 79 80 81 82 83 84"/>
+      <Unknown index="115" dependencies="16 17 18 19 23 24 25 26 27 28 29 30 31 73 74 75 76 77 78 79 80 81 82 83 84"/>
+      <Unknown index="116" dependencies="16 17 18 19 23 24 25 26 27 28 29 30 31 73 74 75 76 77 78 79 80 81 82 83 84"/>
+      <Unknown index="117" dependencies="16 17 18 19 23 24 25 26 27 28 29 30 31 73 74 75 76 77 78 79 80 81 82 83 84"/>
+      <Unknown index="118" dependencies="16 17 18 19 23 24 25 26 27 28 29 30 31 73 74 75 76 77 78 79 80 81 82 83 84"/>
+      <Unknown index="119" dependencies="16 17 18 19 23 24 25 26 27 28 29 30 31 73 74 75 76 77 78 79 80 81 82 83 84"/>
+      <Unknown index="120" dependencies="16 17 18 19 23 24 25 26 27 28 29 30 31 73 74 75 76 77 78 79 80 81 82 83 84"/>
+      <Unknown index="121" dependencies="16 17 18 19 23 24 25 26 27 28 29 30 31 73 74 75 76 77 78 79 80 81 82 83 84"/>
+      <Unknown index="122" dependencies="16 17 18 19 23 24 25 26 27 28 29 30 31 73 74 75 76 77 78 79 80 81 82 83 84"/>
+      <Unknown index="123" dependencies="16 17 18 19 23 24 25 26 27 28 29 30 31 73 74 75 76 77 78 79 80 81 82 83 84"/>
+      <Unknown index="124" dependencies="16 17 18 19 23 24 25 26 27 28 29 30 31 73 74 75 76 77 78 79 80 81 82 83 84"/>
+      <Unknown index="125" dependencies="16 17 18 19 23 24 25 26 27 28 29 30 31 73 74 75 76 77 78 79 80 81 82 83 84"/>
+      <Unknown index="126" dependencies="16 17 18 19 23 24 25 26 27 28 29 30 31 73 74 75 76 77 78 79 80 81 82 83 84"/>
+      <Unknown index="127" dependencies="16 17 18 19 23 24 25 26 27 28 29 30 31 73 74 75 76 77 78 79 80 81 82 83 84"/>
+      <Unknown index="128" dependencies="16 17 18 19 23 24 25 26 27 28 29 30 31 73 74 75 76 77 78 79 80 81 82 83 84"/>
+      <Unknown index="129" dependencies="16 17 18 19 23 24 25 26 27 28 29 30 31 73 74 75 76 77 78 79 80 81 82 83 84"/>
+      <Unknown index="130" dependencies="16 17 18 19 23 24 25 26 27 28 29 30 31 73 74 75 76 77 78 79 80 81 82 83 84"/>
+      <Unknown index="131" dependencies="16 17 18 19 23 24 25 26 27 28 29 30 31 73 74 75 76 77 78 79 80 81 82 83 84"/>
+      <Unknown index="132" dependencies="16 17 18 19 23 24 25 26 27 28 29 30 31 73 74 75 76 77 78 79 80 81 82 83 84"/>
+      <Unknown index="133" dependencies="16 17 18 19 23 24 25 26 27 28 29 30 31 73 74 75 76 77 78 79 80 81 82 83 84"/>
+      <Unknown index="134" dependencies="16 17 18 19 23 24 25 26 27 28 29 30 31 73 74 75 76 77 78 79 80 81 82 83 84"/>
+      <Unknown index="135" dependencies="16 17 18 19 23 24 25 26 27 28 29 30 31 73 74 75 76 77 78 79 80 81 82 83 84"/>
+      <Unknown index="136" dependencies="16 17 18 19 23 24 25 26 27 28 29 30 31 73 74 75 76 77 78 79 80 81 82 83 84"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="32" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 73 74 75 76 77 78 79 80 81 82 83 84 91 92 93 94"/>
@@ -518,6 +731,48 @@
       <Unknown index="88" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 73 74 75 76 77 78 79 80 81 82 83 84 91 92 93 94"/>
       <Unknown index="89" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 73 74 75 76 77 78 79 80 81 82 83 84 91 92 93 94"/>
       <Unknown index="90" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 73 74 75 76 77 78 79 80 81 82 83 84 91 92 93 94"/>
+      <Unknown index="95" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 73 74 75 76 77 78 79 80 81 82 83 84 91 92 93 94"/>
+      <Unknown index="96" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 73 74 75 76 77 78 79 80 81 82 83 84 91 92 93 94"/>
+      <Unknown index="97" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 73 74 75 76 77 78 79 80 81 82 83 84 91 92 93 94"/>
+      <Unknown index="98" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 73 74 75 76 77 78 79 80 81 82 83 84 91 92 93 94"/>
+      <Unknown index="99" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 73 74 75 76 77 78 79 80 81 82 83 84 91 92 93 94"/>
+      <Unknown index="100" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 73 74 75 76 77 78 79 80 81 82 83 84 91 92 93 94"/>
+      <Unknown index="101" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 73 74 75 76 77 78 79 80 81 82 83 84 91 92 93 94"/>
+      <Unknown index="102" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 73 74 75 76 77 78 79 80 81 82 83 84 91 92 93 94"/>
+      <Unknown index="103" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 73 74 75 76 77 78 79 80 81 82 83 84 91 92 93 94"/>
+      <Unknown index="104" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 73 74 75 76 77 78 79 80 81 82 83 84 91 92 93 94"/>
+      <Unknown index="105" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 73 74 75 76 77 78 79 80 81 82 83 84 91 92 93 94"/>
+      <Unknown index="106" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 73 74 75 76 77 78 79 80 81 82 83 84 91 92 93 94"/>
+      <Unknown index="107" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 73 74 75 76 77 78 79 80 81 82 83 84 91 92 93 94"/>
+      <Unknown index="108" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 73 74 75 76 77 78 79 80 81 82 83 84 91 92 93 94"/>
+      <Unknown index="109" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 73 74 75 76 77 78 79 80 81 82 83 84 91 92 93 94"/>
+      <Unknown index="110" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 73 74 75 76 77 78 79 80 81 82 83 84 91 92 93 94"/>
+      <Unknown index="111" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 73 74 75 76 77 78 79 80 81 82 83 84 91 92 93 94"/>
+      <Unknown index="112" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 73 74 75 76 77 78 79 80 81 82 83 84 91 92 93 94"/>
+      <Unknown index="113" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 73 74 75 76 77 78 79 80 81 82 83 84 91 92 93 94"/>
+      <Unknown index="114" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 73 74 75 76 77 78 79 80 81 82 83 84 91 92 93 94"/>
+      <Unknown index="115" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 73 74 75 76 77 78 79 80 81 82 83 84 91 92 93 94"/>
+      <Unknown index="116" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 73 74 75 76 77 78 79 80 81 82 83 84 91 92 93 94"/>
+      <Unknown index="117" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 73 74 75 76 77 78 79 80 81 82 83 84 91 92 93 94"/>
+      <Unknown index="118" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 73 74 75 76 77 78 79 80 81 82 83 84 91 92 93 94"/>
+      <Unknown index="119" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 73 74 75 76 77 78 79 80 81 82 83 84 91 92 93 94"/>
+      <Unknown index="120" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 73 74 75 76 77 78 79 80 81 82 83 84 91 92 93 94"/>
+      <Unknown index="121" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 73 74 75 76 77 78 79 80 81 82 83 84 91 92 93 94"/>
+      <Unknown index="122" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 73 74 75 76 77 78 79 80 81 82 83 84 91 92 93 94"/>
+      <Unknown index="123" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 73 74 75 76 77 78 79 80 81 82 83 84 91 92 93 94"/>
+      <Unknown index="124" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 73 74 75 76 77 78 79 80 81 82 83 84 91 92 93 94"/>
+      <Unknown index="125" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 73 74 75 76 77 78 79 80 81 82 83 84 91 92 93 94"/>
+      <Unknown index="126" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 73 74 75 76 77 78 79 80 81 82 83 84 91 92 93 94"/>
+      <Unknown index="127" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 73 74 75 76 77 78 79 80 81 82 83 84 91 92 93 94"/>
+      <Unknown index="128" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 73 74 75 76 77 78 79 80 81 82 83 84 91 92 93 94"/>
+      <Unknown index="129" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 73 74 75 76 77 78 79 80 81 82 83 84 91 92 93 94"/>
+      <Unknown index="130" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 73 74 75 76 77 78 79 80 81 82 83 84 91 92 93 94"/>
+      <Unknown index="131" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 73 74 75 76 77 78 79 80 81 82 83 84 91 92 93 94"/>
+      <Unknown index="132" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 73 74 75 76 77 78 79 80 81 82 83 84 91 92 93 94"/>
+      <Unknown index="133" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 73 74 75 76 77 78 79 80 81 82 83 84 91 92 93 94"/>
+      <Unknown index="134" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 73 74 75 76 77 78 79 80 81 82 83 84 91 92 93 94"/>
+      <Unknown index="135" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 73 74 75 76 77 78 79 80 81 82 83 84 91 92 93 94"/>
+      <Unknown index="136" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 16 17 18 19 23 24 25 26 27 28 29 30 31 50 51 52 53 54 55 56 57 58 59 60 61 62 63 64 72 73 74 75 76 77 78 79 80 81 82 83 84 91 92 93 94"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

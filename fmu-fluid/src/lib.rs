@@ -12,6 +12,7 @@ pub mod analysis;
 pub mod ancf;
 pub mod ancf_fidelity;
 pub mod body_axes;
+mod instantaneous_mass;
 pub mod liquid;
 pub mod mesh_defaults;
 pub mod model;

@@ -8,6 +8,7 @@
 
 use std::sync::OnceLock;
 
+use dynamics::impulse::ImpulsePort;
 use dynamics::port::{TankMotion, TankPort, Wrench, WrenchPort};
 use dynamics::Budget;
 use fmi2::slave::{
@@ -78,6 +79,8 @@ struct Ports {
     body_euler: [u32; 3],
     /// The wrench in tank axes.
     body_wrench: WrenchPort,
+    /// The impulsive-mass port ([`crate::instantaneous_mass`]).
+    impulse: ImpulsePort,
     com: [u32; 3],
     capacity: u32,
     volume: u32,
@@ -149,6 +152,7 @@ impl Ports {
             body_dw: t.find_real_vector("body.dw")?,
             body_euler: t.find_real_vector("body.euler")?,
             body_wrench: WrenchPort::resolve("body.wrench", real)?,
+            impulse: ImpulsePort::resolve(real)?,
             com: t.find_real_vector("liquid.com")?,
             capacity: real("tank.capacity")?,
             volume: real("liquid.volume")?,
@@ -368,6 +372,12 @@ pub struct FluidModel {
 /// beyond first order (1.1 % in a box under 0.3 g, `ancf_fmu.rs`).
 const VOLUME_WARNING: f64 = 1e-2;
 
+/// Input step of the impulsive-mass port's directional derivatives (a central
+/// difference along the unit seed): W₀ and M are smooth in the attitude, angular velocity
+/// and accelerations, so the O(h²) error is ~1e-10 of them while the difference of the
+/// wrench (5e4 N) stays 1e-7 of it above rounding.
+const IMPULSE_STEP: f64 = 1e-5;
+
 /// Checks that the orientation input is a unit quaternion (within 1 %): anything else is
 /// a wiring error upstream, not a rounding error to normalize away. The body-axes
 /// convention takes Euler angles instead: any value is an attitude.
@@ -405,6 +415,73 @@ impl FluidModel {
         };
         let tank = world.rotated(&rotation(&m.q).transpose());
         Ok([world, tank])
+    }
+
+    /// `impulse.*` at the inputs given by `lift` (not for the continuum liquid).
+    fn write_impulse(
+        &self,
+        values: &mut Values,
+        lift: impl Fn(u32) -> f64,
+    ) -> Result<(), ModelError> {
+        let (rest, mass) = self.impulse_at(lift)?;
+        ports().impulse.write(&rest, &mass, &mut values.real);
+        Ok(())
+    }
+
+    /// (W₀, M) at the inputs given by `lift` ([`crate::instantaneous_mass`]).
+    fn impulse_at(
+        &self,
+        lift: impl Fn(u32) -> f64,
+    ) -> Result<(Wrench, nalgebra::Matrix6<f64>), ModelError> {
+        let (c, p) = (self.config()?, ports());
+        let world = self.wrench_of(&lift)?[0];
+        let motion = c.motion(&lift);
+        let a = rotation(&motion.q);
+        let (lin, ang) = match c.axes {
+            InputAxes::World => (p.tank.a, p.tank.dw),
+            InputAxes::Body => (p.body_f, p.body_dw),
+        };
+        let seeded = |seed: &nalgebra::Vector6<f64>| {
+            let [sa, sw] = match c.axes {
+                InputAxes::World => crate::instantaneous_mass::world_seed(&a, seed),
+                InputAxes::Body => [seed.fixed_rows::<3>(0).into(), seed.fixed_rows::<3>(3).into()],
+            };
+            let eps = |vr: u32| match (
+                lin.iter().position(|&v| v == vr),
+                ang.iter().position(|&v| v == vr),
+            ) {
+                (Some(i), _) => sa[i],
+                (_, Some(i)) => sw[i],
+                _ => 0.0,
+            };
+            Ok(self.wrench_of(|vr| Dual64::new(lift(vr), eps(vr)))?[1])
+        };
+        crate::instantaneous_mass::impulse(&motion, &world, seeded)
+    }
+
+    /// The directional derivative of the `impulse.*` output `vr` along `seed`, by a
+    /// central difference of (W₀, M) over the inputs ([`IMPULSE_STEP`]).
+    fn impulse_directional(
+        &self,
+        values: &Values,
+        seed: &[f64],
+        vr: u32,
+    ) -> Result<f64, ModelError> {
+        let p = ports();
+        let norm = seed.iter().map(|s| s * s).sum::<f64>().sqrt();
+        if norm == 0.0 {
+            return Ok(0.0);
+        }
+        let h = IMPULSE_STEP / norm;
+        let at = |s: f64| self.impulse_at(|v| values.real[v as usize] + s * seed[v as usize]);
+        let ((w1, m1), (w0, m0)) = (at(h)?, at(-h)?);
+        let part = |w: &Wrench, m: &nalgebra::Matrix6<f64>| {
+            p.impulse.rest.component(vr, w).unwrap_or_else(|| {
+                let k = p.impulse.mass.iter().position(|&v| v == vr).expect("an impulse output");
+                m[(k / 6, k % 6)]
+            })
+        };
+        Ok((part(&w1, &m1) - part(&w0, &m0)) / (2.0 * h))
     }
 
     fn write_outputs(&self, values: &mut Values, w: &[Wrench<f64>; 2]) -> Result<(), ModelError> {
@@ -458,6 +535,8 @@ impl FluidModel {
         let liquid = self.liquid()?;
         let o = liquid.outputs().map_err(ancf_error)?;
         Self::write_wrenches(values, &[o.wrench, o.tank_wrench]);
+        // Declared absent: W₀ = W, M = 0 (crate::instantaneous_mass).
+        ports().impulse.write(&o.wrench, &nalgebra::Matrix6::zeros(), &mut values.real);
         for i in 0..3 {
             values.real[p.com[i] as usize] = o.observation.centre_of_mass[i];
         }
@@ -635,6 +714,8 @@ impl Model for FluidModel {
             self.surface = Some(liquid.map_err(surface_error)?);
         }
         let w = self.wrench_of(|vr| values.real[vr as usize])?;
+        let now = values.clone();
+        self.write_impulse(values, |vr| now.real[vr as usize])?;
         self.write_outputs(values, &w)
     }
 
@@ -672,6 +753,9 @@ impl Model for FluidModel {
             self.surface_liquid()?.advance(&c.gravity, motion_at, step.h).map_err(surface_error)?;
         }
         let w = self.wrench_of(at_end)?;
+        let before = values.clone();
+        let at_end = |vr: u32| step.inputs.value_at(&before, vr as usize, step.h);
+        self.write_impulse(values, at_end)?;
         self.write_outputs(values, &w)
     }
 
@@ -688,17 +772,35 @@ impl Model for FluidModel {
         for (&vr, &s) in d.knowns.iter().zip(d.seed) {
             seed[vr as usize] += s;
         }
+        let p = ports();
+        let impulse = |vr: u32| {
+            p.impulse.rest.component(vr, &Wrench::<f64>::default()).is_some()
+                || p.impulse.mass.contains(&vr)
+        };
         if self.config()?.ancf.is_some() {
             let w = self.ancf_directional(values, &seed)?;
+            // The continuum's W₀ is its wrench (M = 0): the same component's derivative.
+            let as_wrench = |vr: u32| {
+                (0..3).find_map(|i| {
+                    let rest = [p.impulse.rest.force[i], p.impulse.rest.torque[i]];
+                    rest.iter()
+                        .position(|&r| r == vr)
+                        .map(|k| [p.wrench.force[i], p.wrench.torque[i]][k])
+                })
+            };
             for (o, &vr) in out.iter_mut().zip(d.unknowns) {
-                *o = Self::wrench_part(vr, &w, |x| x);
+                *o = Self::wrench_part(as_wrench(vr).unwrap_or(vr), &w, |x| x);
             }
             return Ok(());
         }
         let w =
             self.wrench_of(|vr| Dual2_64::new(values.real[vr as usize], seed[vr as usize], 0.0))?;
         for (o, &vr) in out.iter_mut().zip(d.unknowns) {
-            *o = Self::wrench_part(vr, &w, |x| x.v1);
+            *o = if impulse(vr) {
+                self.impulse_directional(values, &seed, vr)?
+            } else {
+                Self::wrench_part(vr, &w, |x| x.v1)
+            };
         }
         Ok(())
     }

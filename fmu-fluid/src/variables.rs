@@ -453,6 +453,7 @@ fn variables() -> Vec<Var> {
         body_axes(),
         budget_parameters(),
         later_parameters(),
+        crate::instantaneous_mass::variables(on_motion),
     ]
     .concat()
 }
