@@ -87,6 +87,37 @@ def test_a_diverging_scene_stops_cleanly(master, tmp_path):
     assert len(np.atleast_1d(r)) == 1
 
 
+def worst_against_welded(coupled):
+    """max |dF_z| / peak of the tire normal forces [1, 2, 3, 6] of a coupled lane change
+    against vehicle.fmu alone with fluid.fmu's half-full rigid liquid welded to the tank."""
+    liquid = {"payload.mass": 5464.714027121471, "payload.offset[3]": -0.3522629407100615,
+              "payload.inertia[1]": 1204.2088673733847, "payload.inertia[2]": 11876.704283774503,
+              "payload.inertia[3]": 12554.816163043108}  # fluid.fmu's liquid.* at fill 0.5
+    tires = [f"tire.normal[{k}]" for k in (1, 2, 3, 6)]
+    welded = fmpy.simulate_fmu(
+        str(FMUS / "vehicle.fmu"), stop_time=7.0, output_interval=0.01, output=tires,
+        start_values=dict(liquid, vehicle=2, maneuver=3, **{"solver.step": 5e-3}),
+    )
+    assert len(coupled) == len(welded) == 701
+    return max(np.abs(coupled[f"vehicle.{n}"] - welded[n]).max() / np.abs(welded[n]).max()
+               for n in tires)
+
+
+def test_the_impulsive_mass_port_couples_the_rigid_liquid_in_one_evaluation(master, tmp_path):
+    """scenes/truck_lane_change_rigid_fluid_impulse.toml: the same pair through
+    impulse.* (the truck carries the liquid's impulsive mass, docs/coupling.md): every
+    window converged at its first evaluation, and the tire normal forces agree with the
+    welded payload to 4e-7 of their peak (measured 3.1e-7; through wrench.* 1.1e-4)."""
+    csv = tmp_path / "impulse.csv"
+    done = run(master, ROOT / "scenes" / "truck_lane_change_rigid_fluid_impulse.toml", csv)
+    assert done.returncode == 0, done.stderr
+    assert "iterations/step   mean 1.00, max 1" in done.stdout, done.stdout
+    assert "non-convergence   0" in done.stdout, done.stdout
+    worst = worst_against_welded(read_csv(str(csv)))
+    print(f"truck + rigid liquid through impulse.* vs welded payload: max |dF_z| / peak = {worst:.1e}")
+    assert worst < 4e-7, worst
+
+
 def test_truck_with_the_rigid_liquid_fmu_is_the_truck_with_the_welded_payload(master, tmp_path):
     """scenes/truck_lane_change_rigid_fluid.toml: the truck (vehicle.fmu, no payload) and
     the half-full tank as a rigid liquid (fluid.fmu), strongly coupled (interface Newton
@@ -99,18 +130,7 @@ def test_truck_with_the_rigid_liquid_fmu_is_the_truck_with_the_welded_payload(ma
     assert done.returncode == 0, done.stderr
     iterations = float(done.stdout.split("iterations/step   mean ")[1].split(",")[0])
     assert "non-convergence   0" in done.stdout and iterations <= 2.6, done.stdout
-    coupled = read_csv(str(csv))
-    liquid = {"payload.mass": 5464.714027121471, "payload.offset[3]": -0.3522629407100615,
-              "payload.inertia[1]": 1204.2088673733847, "payload.inertia[2]": 11876.704283774503,
-              "payload.inertia[3]": 12554.816163043108}  # fluid.fmu's liquid.* at fill 0.5
-    tires = [f"tire.normal[{k}]" for k in (1, 2, 3, 6)]
-    welded = fmpy.simulate_fmu(
-        str(FMUS / "vehicle.fmu"), stop_time=7.0, output_interval=0.01, output=tires,
-        start_values=dict(liquid, vehicle=2, maneuver=3, **{"solver.step": 5e-3}),
-    )
-    assert len(coupled) == len(welded) == 701
-    worst = max(np.abs(coupled[f"vehicle.{n}"] - welded[n]).max() / np.abs(welded[n]).max()
-                for n in tires)
+    worst = worst_against_welded(read_csv(str(csv)))
     print(f"truck + rigid liquid FMU vs welded payload: max |dF_z| / peak = {worst:.1e}, "
           f"{iterations} iterations per macro step")
     assert worst < 2e-4, worst
