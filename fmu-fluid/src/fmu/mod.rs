@@ -10,10 +10,12 @@
 //! - [`surface_fidelity`]: the quasi-static and pendulum liquids driven from the
 //!   inputs; [`ancf_fidelity`]: the continuum liquid's setup, run, output derivatives
 //!   and saved state; [`mesh_defaults`]: its default mesh for each tank.
+//! - [`instantaneous_mass`]: the optional impulsive-mass port's outputs (`impulse.*`).
 
 pub mod ancf_fidelity;
 pub mod body_axes;
 pub mod config;
+pub(crate) mod instantaneous_mass;
 pub mod mesh_defaults;
 pub mod model;
 pub mod surface_fidelity;
