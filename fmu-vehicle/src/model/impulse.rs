@@ -18,6 +18,8 @@ pub(super) struct TankLoad {
     pub(super) wrench: Wrench,
     /// `impulse.mass` (tank axes), `None` when every entry is zero.
     pub(super) mass: Option<Matrix6<f64>>,
+    /// Both ports carry a load: the liquid counted twice ([`TankLoad::check`]).
+    both_ports: bool,
 }
 
 impl TankLoad {
@@ -32,6 +34,7 @@ impl TankLoad {
             // Without the port W₀ is zero and the wrench keeps its bits.
             wrench: if carried || rest != Wrench::default() { wrench + rest } else { wrench },
             mass: carried.then_some(mass),
+            both_ports: carried && wrench != Wrench::default(),
         }
     }
 
@@ -51,12 +54,56 @@ pub(super) fn refuse_impulse(values: &Values, vehicle: &str) -> Result<(), Model
     }
 }
 
-/// Checks that an impulsive mass is finite (any other matrix is the liquid's to give:
-/// the quasi-static liquid's is not symmetric, since its centre of mass shifts with the
-/// acceleration).
-pub(super) fn check_mass(m: &Matrix6<f64>) -> Result<(), ModelError> {
-    if !m.iter().all(|x| x.is_finite()) {
-        return Err(invalid("impulse.mass has a non-finite entry"));
+impl TankLoad {
+    /// Refuses an impulsive mass with a non-finite entry (any other matrix is the
+    /// liquid's to give: the quasi-static liquid's is not symmetric, since its centre of
+    /// mass shifts with the acceleration), and a load through both ports at once: the
+    /// contract's `wrench.*` is the whole liquid's wrench and `impulse.*` its split, so a
+    /// scene that connects both counts the liquid twice.
+    pub(super) fn check(&self) -> Result<(), ModelError> {
+        let Some(m) = &self.mass else { return Ok(()) };
+        if !m.iter().all(|x| x.is_finite()) {
+            return Err(invalid("impulse.mass has a non-finite entry"));
+        }
+        if self.both_ports {
+            return Err(invalid(
+                "wrench.* and impulse.* both carry the liquid's load (the liquid would count twice): connect one of them",
+            ));
+        }
+        Ok(())
     }
-    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::variables;
+
+    /// Start values with `mass[0]` on the impulsive mass's first entry and `force` on
+    /// wrench.f[3].
+    fn inputs(mass: f64, force: f64) -> Values {
+        let mut values = Values::start(&variables::info().variables);
+        let p = ports();
+        values.real[p.impulse.mass[0] as usize] = mass;
+        values.real[p.wrench.force[2] as usize] = force;
+        values
+    }
+
+    #[test]
+    fn one_port_at_a_time_is_a_load() {
+        assert!(TankLoad::now(&inputs(0.0, -5e4)).check().is_ok(), "wrench.* alone");
+        assert!(TankLoad::now(&inputs(5e3, 0.0)).check().is_ok(), "impulse.* alone");
+    }
+
+    #[test]
+    fn both_ports_at_once_are_refused() {
+        let e = TankLoad::now(&inputs(5e3, -5e4)).check().unwrap_err();
+        assert!(e.to_string().contains("count twice"), "{e}");
+    }
+
+    #[test]
+    fn a_non_finite_mass_is_refused() {
+        let e = TankLoad::now(&inputs(f64::NAN, 0.0)).check().unwrap_err();
+        assert!(e.to_string().contains("non-finite"), "{e}");
+    }
 }

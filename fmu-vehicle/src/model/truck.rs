@@ -16,7 +16,7 @@ use dynamics::multibody::rotation;
 use dynamics::port::TankMotion;
 use dynamics::{State, System};
 
-use super::impulse::{check_mass, TankLoad};
+use super::impulse::TankLoad;
 use super::ports::{invalid, ports, Ports};
 use super::validity::Validity;
 use crate::solver::Solver;
@@ -259,9 +259,7 @@ impl TruckRun {
     /// Consistent accelerations at the start, from the current inputs.
     pub(super) fn initialize(&mut self, values: &Values) -> Result<(), ModelError> {
         let load = TankLoad::now(values);
-        if let Some(m) = &load.mass {
-            check_mass(m)?;
-        }
+        load.check()?;
         let offset = self.tank_offset;
         let (truck, solver, state) = self.truck_and_solver();
         Self::apply(truck, offset, &load, state.t);
@@ -285,9 +283,7 @@ impl TruckRun {
             let tau = if k == n { step.h } else { step.h * k as f64 / n as f64 };
             let target = if k == n { t_end } else { t0 + tau };
             let load = TankLoad::at(values, step.inputs, tau);
-            if let Some(m) = &load.mass {
-                check_mass(m)?;
-            }
+            load.check()?;
             Self::apply(truck, offset, &load, target);
             match solver.integrate_to(&mut truck.mb, state, target) {
                 Ok(_) => {}
