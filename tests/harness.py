@@ -47,6 +47,9 @@ COM = [f"liquid.com[{i}]" for i in range(1, 4)]
 # The body-axes convention (input.axes = body): its inputs and the tank-axes wrench.
 BODY = [f"body.{v}[{i}]" for v in ("f", "w", "dw", "euler") for i in range(1, 4)]
 BODY_WRENCH = [f"body.wrench.{c}[{i}]" for c in "ft" for i in range(1, 4)]
+# The optional impulsive-mass port (docs/coupling.md): W0 and the 6 x 6 mass, row-major.
+IMPULSE = ([f"impulse.{c}[{i}]" for c in "ft" for i in range(1, 4)]
+           + [f"impulse.mass[{k}]" for k in range(1, 37)])
 INERTIA = [f"liquid.inertia[{r},{c}]" for r, c in [(1, 1), (2, 2), (3, 3), (1, 2), (1, 3), (2, 3)]]
 
 

@@ -8,7 +8,7 @@ truncation error is O(d^4) and rounding (eps |y| / d, with |y| ~ 5e4 N) dominate
 import numpy as np
 import pytest
 
-from harness import BODY, BODY_WRENCH, COM, INPUTS, MOTION, Q, R, V, WRENCH
+from harness import BODY, BODY_WRENCH, COM, IMPULSE, INPUTS, MOTION, Q, R, V, WRENCH
 
 H = 0.01
 FILL = 0.62  # not the default, so that nothing sits on a symmetry by accident
@@ -129,7 +129,7 @@ def test_model_structure_agrees_with_the_jacobian(probe, md):
     reals = [u for u in md.outputs if u.variable.type == "Real"]
     outputs = [u.variable.name for u in reals]
     observables = ["liquid.volume_error", "liquid.min_det_j", "liquid.kinetic_energy"]
-    assert outputs == WRENCH + COM + observables + BODY_WRENCH
+    assert outputs == WRENCH + COM + observables + BODY_WRENCH + IMPULSE
     counts = [u for u in md.outputs if u.variable.type == "Integer"]
     assert [u.variable.name for u in counts] == [
         "solver.steps", "solver.rejections", "solver.newton_iterations", "solver.factorizations"]
@@ -141,7 +141,7 @@ def test_model_structure_agrees_with_the_jacobian(probe, md):
         declared = {d.name for d in u.dependencies}
         used = {inputs[j] for j in np.flatnonzero(nonzero[i])}
         assert used <= declared, f"{u.variable.name} depends on undeclared {used - declared}"
-    wrenches = reals[:6] + reals[12:]
+    wrenches = reals[:6] + reals[12:18]
     for rows in (slice(0, 6), slice(12, 18)):
         assert {inputs[j] for j in np.flatnonzero(nonzero[rows].any(axis=0))} == set(MOTION)
     assert {d.name for u in wrenches for d in u.dependencies} == set(MOTION) | set(BODY)

@@ -25,6 +25,7 @@ from fmpy.validation import validate_fmu
 from harness import (
     A,
     DW,
+    IMPULSE,
     INPUTS,
     Q,
     R,
@@ -116,12 +117,12 @@ def test_ports_are_the_contract_of_design_md_mirrored(vehicle_md, md):
 
 
 def test_model_structure_declares_the_feedthrough_from_the_wrench(vehicle_md):
-    """The accelerations depend directly on the wrench (the truck's on all six inputs,
-    the spring tank's on two of them: the declaration is their union); nothing else
-    does."""
+    """The accelerations depend directly on the liquid's load: the wrench (the truck's on
+    all six inputs, the spring tank's on two of them: the declaration is their union)
+    and the optional impulsive-mass port's 42 inputs; nothing else does."""
     deps = {u.variable.name: sorted(d.name for d in u.dependencies) for u in vehicle_md.outputs}
     for name in A + DW:
-        assert deps.pop(name) == sorted(WRENCH), name
+        assert deps.pop(name) == sorted(WRENCH + IMPULSE), name
     assert set(OUTPUTS) - set(A + DW) <= set(deps)
     assert all(d == [] for d in deps.values())
 
